@@ -1,0 +1,31 @@
+//! rovray's scene IR: plain data describing a scene to render, produced by the
+//! SDL front end (`rovray-sdl`) and consumed by the renderer (`rovray-render`).
+//!
+//! Geometry is `f64` (glam's `DVec3`/`DMat4`), as POV-Ray computes it; colours
+//! are `f32`, as POV-Ray stores them. There is no syntax and no rendering here.
+
+mod camera;
+mod colour;
+mod light;
+mod object;
+mod pattern;
+mod scene;
+mod settings;
+mod span;
+mod texture;
+mod transform;
+mod version;
+
+pub use camera::{Camera, Projection};
+pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
+pub use light::LightSource;
+pub use object::{Csg, CsgOp, Object, ObjectFlags, Shape, TransformOp};
+pub use pattern::{BlendMap, Pattern, PatternKind, Warp, Wave};
+pub use scene::Scene;
+pub use settings::GlobalSettings;
+pub use span::{FileId, Span};
+pub use texture::{Finish, Interior, Layer, Pigment, Texture};
+pub use transform::Transform;
+pub use version::{Behaviour, LanguageVersion, IMPLICIT_EFFECTIVE_VERSION};
+
+pub use glam;

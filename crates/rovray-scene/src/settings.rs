@@ -1,0 +1,30 @@
+//! `global_settings` and the scene-wide defaults.
+
+use crate::Rgb;
+
+/// Scene-wide settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlobalSettings {
+    /// `assumed_gamma`, if the scene gave one.
+    pub assumed_gamma: Option<f32>,
+    /// Maximum number of reflect/refract interactions along a path.
+    pub max_trace_level: u32,
+    /// Rays whose weight falls below this are not traced.
+    pub adc_bailout: f32,
+    /// Multiplies every finish's ambient term.
+    pub ambient_light: Rgb,
+    /// Index of refraction of the atmosphere.
+    pub ior: f32,
+}
+
+impl Default for GlobalSettings {
+    fn default() -> Self {
+        GlobalSettings {
+            assumed_gamma: None,
+            max_trace_level: 5,
+            adc_bailout: 1.0 / 255.0,
+            ambient_light: Rgb::WHITE,
+            ior: 1.0,
+        }
+    }
+}

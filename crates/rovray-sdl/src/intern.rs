@@ -1,0 +1,33 @@
+//! Identifier interning: identifiers become small integers so symbol lookups
+//! hash a `u32` instead of a string.
+
+use std::collections::HashMap;
+
+/// An interned identifier.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Sym(pub u32);
+
+/// The table of interned identifiers.
+#[derive(Default)]
+pub struct Interner {
+    map: HashMap<Box<str>, Sym>,
+    names: Vec<Box<str>>,
+}
+
+impl Interner {
+    /// The symbol for `name`, creating it if needed.
+    pub fn intern(&mut self, name: &str) -> Sym {
+        if let Some(&s) = self.map.get(name) {
+            return s;
+        }
+        let s = Sym(self.names.len() as u32);
+        self.names.push(name.into());
+        self.map.insert(name.into(), s);
+        s
+    }
+
+    /// The text of a symbol.
+    pub fn name(&self, s: Sym) -> &str {
+        &self.names[s.0 as usize]
+    }
+}

@@ -1,0 +1,433 @@
+//! The character-level lexer, written with nom: turns a file's text into
+//! tokens that each carry their byte span. Context-free: identifiers are
+//! interned here but resolved only when the parser consumes them.
+
+use crate::intern::{Interner, Sym};
+use crate::keywords::Keyword;
+use nom::branch::alt;
+use nom::bytes::complete::{tag, take_while, take_while1};
+use nom::character::complete::{char as ch, digit0, digit1, one_of};
+use nom::combinator::{opt, recognize};
+use nom::sequence::{pair, preceded};
+use nom::{IResult, Parser};
+
+/// Punctuation tokens.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Punct {
+    LBrace,
+    RBrace,
+    LParen,
+    RParen,
+    LBracket,
+    RBracket,
+    Lt,
+    Gt,
+    Le,
+    Ge,
+    Ne,
+    Comma,
+    Semicolon,
+    Dot,
+    Plus,
+    Minus,
+    Star,
+    Slash,
+    Eq,
+    Bang,
+    Question,
+    Colon,
+    Amp,
+    Pipe,
+    Hash,
+    /// One of `^ % @ $ \ ~ ' `` ` ``: tokenised, accepted by no rule.
+    Other(u8),
+}
+
+impl Punct {
+    /// The punctuation as written.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Punct::LBrace => "{",
+            Punct::RBrace => "}",
+            Punct::LParen => "(",
+            Punct::RParen => ")",
+            Punct::LBracket => "[",
+            Punct::RBracket => "]",
+            Punct::Lt => "<",
+            Punct::Gt => ">",
+            Punct::Le => "<=",
+            Punct::Ge => ">=",
+            Punct::Ne => "!=",
+            Punct::Comma => ",",
+            Punct::Semicolon => ";",
+            Punct::Dot => ".",
+            Punct::Plus => "+",
+            Punct::Minus => "-",
+            Punct::Star => "*",
+            Punct::Slash => "/",
+            Punct::Eq => "=",
+            Punct::Bang => "!",
+            Punct::Question => "?",
+            Punct::Colon => ":",
+            Punct::Amp => "&",
+            Punct::Pipe => "|",
+            Punct::Hash => "#",
+            Punct::Other(b'^') => "^",
+            Punct::Other(b'%') => "%",
+            Punct::Other(b'@') => "@",
+            Punct::Other(b'$') => "$",
+            Punct::Other(b'\\') => "\\",
+            Punct::Other(b'~') => "~",
+            Punct::Other(b'\'') => "'",
+            Punct::Other(_) => "`",
+        }
+    }
+}
+
+/// What a token is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TokenKind {
+    /// A number literal.
+    Number(f64),
+    /// A string literal: index into the file's string table.
+    Str(u32),
+    /// An identifier.
+    Ident(Sym),
+    /// A reserved word.
+    Keyword(Keyword),
+    /// Punctuation.
+    Punct(Punct),
+    /// End of the file.
+    Eof,
+}
+
+/// A token and its byte range in its file.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Token {
+    /// What it is.
+    pub kind: TokenKind,
+    /// First byte.
+    pub start: u32,
+    /// One past the last byte.
+    pub end: u32,
+}
+
+/// A lexical error at a byte offset.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LexError {
+    /// Byte offset of the problem.
+    pub offset: u32,
+    /// Length of the offending text (at least 1).
+    pub len: u32,
+    /// What is wrong.
+    pub message: String,
+}
+
+/// The lexed contents of one file.
+pub struct Lexed {
+    /// Tokens, ending with `Eof`.
+    pub tokens: Vec<Token>,
+    /// String literal contents, raw.
+    pub strings: Vec<String>,
+}
+
+/// Longest string literal or identifier POV-Ray accepts.
+pub const MAX_NAME_LEN: usize = 255;
+
+fn identifier(i: &str) -> IResult<&str, &str> {
+    recognize(pair(
+        take_while1(|c: char| c.is_ascii_alphabetic() || c == '_'),
+        take_while(|c: char| c.is_ascii_alphanumeric() || c == '_'),
+    ))
+    .parse(i)
+}
+
+/// Mantissa of a number: `digits [. [digits]]` or `. digits`.
+fn mantissa(i: &str) -> IResult<&str, &str> {
+    alt((
+        recognize(pair(digit1, opt(pair(ch('.'), digit0)))),
+        recognize(pair(ch('.'), digit1)),
+    ))
+    .parse(i)
+}
+
+/// Exponent with the digits POV-Ray accepts; `e` or `e+` alone count as 0.
+fn exponent(i: &str) -> IResult<&str, (&str, &str)> {
+    preceded(
+        one_of("eE"),
+        pair(recognize(opt(one_of("+-"))), digit0),
+    )
+    .parse(i)
+}
+
+fn punct(i: &str) -> IResult<&str, Punct> {
+    let two = alt((
+        tag("<=").map(|_| Punct::Le),
+        tag(">=").map(|_| Punct::Ge),
+        tag("!=").map(|_| Punct::Ne),
+    ));
+    let one = one_of("{}()[]<>,;.+-*/=!?:&|#^%@$\\~'`").map(|c| match c {
+        '{' => Punct::LBrace,
+        '}' => Punct::RBrace,
+        '(' => Punct::LParen,
+        ')' => Punct::RParen,
+        '[' => Punct::LBracket,
+        ']' => Punct::RBracket,
+        '<' => Punct::Lt,
+        '>' => Punct::Gt,
+        ',' => Punct::Comma,
+        ';' => Punct::Semicolon,
+        '.' => Punct::Dot,
+        '+' => Punct::Plus,
+        '-' => Punct::Minus,
+        '*' => Punct::Star,
+        '/' => Punct::Slash,
+        '=' => Punct::Eq,
+        '!' => Punct::Bang,
+        '?' => Punct::Question,
+        ':' => Punct::Colon,
+        '&' => Punct::Amp,
+        '|' => Punct::Pipe,
+        '#' => Punct::Hash,
+        other => Punct::Other(other as u8),
+    });
+    alt((two, one)).parse(i)
+}
+
+struct Lexer<'a, 'i> {
+    text: &'a str,
+    rest: &'a str,
+    interner: &'i mut Interner,
+    out: Lexed,
+}
+
+impl<'a> Lexer<'a, '_> {
+    fn offset(&self) -> u32 {
+        (self.text.len() - self.rest.len()) as u32
+    }
+
+    fn error(&self, at: u32, len: u32, message: impl Into<String>) -> LexError {
+        LexError {
+            offset: at,
+            len: len.max(1),
+            message: message.into(),
+        }
+    }
+
+    /// Skips whitespace, NUL, Ctrl-Z and comments (block comments nest).
+    fn skip_trivia(&mut self) -> Result<(), LexError> {
+        loop {
+            let trimmed = self
+                .rest
+                .trim_start_matches(|c: char| c.is_ascii_whitespace() || c == '\x0b' || c == '\0' || c == '\x1a');
+            self.rest = trimmed;
+            if let Some(after) = self.rest.strip_prefix("//") {
+                let end = after.find('\n').map_or(after.len(), |p| p + 1);
+                self.rest = &after[end..];
+            } else if self.rest.starts_with("/*") {
+                let start = self.offset();
+                self.skip_block_comment(start)?;
+            } else {
+                return Ok(());
+            }
+        }
+    }
+
+    fn skip_block_comment(&mut self, start: u32) -> Result<(), LexError> {
+        let bytes = self.rest.as_bytes();
+        let mut depth = 0usize;
+        let mut i = 0;
+        while i + 1 < bytes.len() {
+            if bytes[i] == b'/' && bytes[i + 1] == b'*' {
+                depth += 1;
+                i += 2;
+            } else if bytes[i] == b'*' && bytes[i + 1] == b'/' {
+                depth -= 1;
+                i += 2;
+                if depth == 0 {
+                    self.rest = &self.rest[i..];
+                    return Ok(());
+                }
+            } else {
+                i += 1;
+            }
+        }
+        Err(self.error(start, 2, "No */ closing comment found."))
+    }
+
+    fn push(&mut self, kind: TokenKind, start: u32) {
+        let end = self.offset();
+        self.out.tokens.push(Token { kind, start, end });
+    }
+
+    fn string(&mut self, start: u32) -> Result<(), LexError> {
+        let body = &self.rest[1..];
+        let bytes = body.as_bytes();
+        let mut i = 0;
+        loop {
+            match bytes.get(i) {
+                None => return Err(self.error(start, 1, "No end quote for string.")),
+                Some(b'"') => break,
+                Some(b'\\') => match bytes.get(i + 1) {
+                    Some(b'\n') | Some(b'\r') => {
+                        return Err(self.error(start, i as u32 + 2, "Unterminated string literal."))
+                    }
+                    None => return Err(self.error(start, 1, "No end quote for string.")),
+                    Some(_) => i += 2,
+                },
+                Some(_) => i += 1,
+            }
+        }
+        let content = &body[..i];
+        if content.len() > MAX_NAME_LEN {
+            return Err(self.error(start, i as u32 + 2, "String too long."));
+        }
+        let index = self.out.strings.len() as u32;
+        self.out.strings.push(content.to_string());
+        self.rest = &body[i + 1..];
+        self.push(TokenKind::Str(index), start);
+        Ok(())
+    }
+
+    fn number(&mut self, start: u32) -> Result<bool, LexError> {
+        let Ok((after, m)) = mantissa(self.rest) else {
+            return Ok(false);
+        };
+        let (after, exp) = match exponent(after) {
+            Ok((a, (sign, digits))) => (a, Some((sign, digits))),
+            Err(_) => (after, None),
+        };
+        if after.starts_with('.') && (m.contains('.') || after[1..].starts_with(|c: char| c.is_ascii_digit())) {
+            let at = start + (self.rest.len() - after.len()) as u32;
+            return Err(self.error(at, 1, "Unexpected additional '.' in floating-point number"));
+        }
+        let mut literal = m.to_string();
+        if let Some((sign, digits)) = exp {
+            if !digits.is_empty() {
+                literal.push('e');
+                literal.push_str(sign);
+                literal.push_str(digits);
+            }
+        }
+        let value: f64 = literal.parse().unwrap_or(0.0);
+        self.rest = after;
+        self.push(TokenKind::Number(value), start);
+        Ok(true)
+    }
+
+    fn run(mut self) -> Result<Lexed, LexError> {
+        loop {
+            self.skip_trivia()?;
+            let start = self.offset();
+            let Some(c) = self.rest.chars().next() else {
+                self.push(TokenKind::Eof, start);
+                return Ok(self.out);
+            };
+            if c == '"' {
+                self.string(start)?;
+            } else if c.is_ascii_digit() || (c == '.' && self.rest[1..].starts_with(|d: char| d.is_ascii_digit())) {
+                self.number(start)?;
+            } else if let Ok((after, word)) = identifier(self.rest) {
+                if word.len() > MAX_NAME_LEN {
+                    return Err(self.error(start, word.len() as u32, "String too long."));
+                }
+                let kind = match Keyword::lookup(word) {
+                    Some(k) => TokenKind::Keyword(k),
+                    None => TokenKind::Ident(self.interner.intern(word)),
+                };
+                self.rest = after;
+                self.push(kind, start);
+            } else if let Ok((after, p)) = punct(self.rest) {
+                self.rest = after;
+                self.push(TokenKind::Punct(p), start);
+            } else {
+                let byte = self.rest.as_bytes()[0];
+                return Err(self.error(
+                    start,
+                    c.len_utf8() as u32,
+                    format!("Illegal character in input file, value is {byte:02x}."),
+                ));
+            }
+        }
+    }
+}
+
+/// Lexes a whole file.
+pub fn lex(text: &str, interner: &mut Interner) -> Result<Lexed, LexError> {
+    Lexer {
+        text,
+        rest: text,
+        interner,
+        out: Lexed {
+            tokens: Vec::new(),
+            strings: Vec::new(),
+        },
+    }
+    .run()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn kinds(src: &str) -> Vec<TokenKind> {
+        let mut i = Interner::default();
+        lex(src, &mut i).unwrap().tokens.into_iter().map(|t| t.kind).collect()
+    }
+
+    #[test]
+    fn numbers_follow_povray_rules() {
+        use TokenKind::*;
+        assert_eq!(kinds("1. .5 007 2.e3 1E-3 1e 1e+"), vec![
+            Number(1.0), Number(0.5), Number(7.0), Number(2000.0), Number(0.001),
+            Number(1.0), Number(1.0), Eof
+        ]);
+        let mut i = Interner::default();
+        let err = lex("1.5.2", &mut i).err().unwrap();
+        assert_eq!(err.message, "Unexpected additional '.' in floating-point number");
+        assert_eq!(err.offset, 3);
+    }
+
+    #[test]
+    fn a_dot_after_digits_belongs_to_the_number() {
+        let k = kinds("1.x V.x");
+        assert_eq!(k[0], TokenKind::Number(1.0));
+        assert_eq!(k[1], TokenKind::Keyword(Keyword::X));
+        assert_eq!(k[3], TokenKind::Punct(Punct::Dot));
+    }
+
+    #[test]
+    fn block_comments_nest() {
+        assert_eq!(kinds("/* a /* b */ c */ 1"), vec![TokenKind::Number(1.0), TokenKind::Eof]);
+        let mut i = Interner::default();
+        assert!(lex("/* a /* b */", &mut i).is_err());
+    }
+
+    #[test]
+    fn strings_keep_escapes_raw() {
+        let mut i = Interner::default();
+        let l = lex(r#""a\"b\n" "c""#, &mut i).unwrap();
+        assert_eq!(l.strings, vec![r#"a\"b\n"#.to_string(), "c".to_string()]);
+    }
+
+    #[test]
+    fn two_character_operators() {
+        use Punct::*;
+        let k = kinds("<= >= != < >");
+        assert_eq!(k[..5], [Le, Ge, Ne, Lt, Gt].map(TokenKind::Punct));
+    }
+
+    #[test]
+    fn illegal_bytes_are_named_in_hex() {
+        let mut i = Interner::default();
+        let err = lex("sphere é", &mut i).err().unwrap();
+        assert_eq!(err.message, "Illegal character in input file, value is c3.");
+        assert_eq!(err.offset, 7);
+    }
+
+    #[test]
+    fn colour_synonyms_share_a_keyword() {
+        assert_eq!(kinds("colour")[0], TokenKind::Keyword(Keyword::Color));
+    }
+}

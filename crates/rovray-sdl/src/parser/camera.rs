@@ -1,0 +1,195 @@
+//! `camera { }`: statements are collected, then applied in POV-Ray's fixed
+//! order (angle, look_at, orthographic resize, transformations).
+
+use super::stream::Tok;
+use super::transform::is_transform_keyword;
+use super::{PResult, Parser};
+use crate::diagnostic::Diagnostic;
+use crate::keywords::Keyword;
+use crate::lexer::{Punct, TokenKind};
+use crate::value::Value;
+use rovray_scene::glam::DVec3;
+use rovray_scene::{Camera, Projection, Transform};
+
+/// Camera statements as written, before they are resolved.
+struct CameraSpec {
+    projection: Projection,
+    location: DVec3,
+    direction: DVec3,
+    up: DVec3,
+    right: DVec3,
+    sky: DVec3,
+    look_at: Option<DVec3>,
+    angle: Option<f64>,
+    up_given: bool,
+    right_given: bool,
+    transform: Option<Transform>,
+}
+
+impl Default for CameraSpec {
+    fn default() -> Self {
+        let c = Camera::default();
+        CameraSpec {
+            projection: c.projection,
+            location: c.location,
+            direction: c.direction,
+            up: c.up,
+            right: c.right,
+            sky: DVec3::Y,
+            look_at: None,
+            angle: None,
+            up_given: false,
+            right_given: false,
+            transform: None,
+        }
+    }
+}
+
+impl Parser {
+    /// `camera { … }` (keyword read).
+    pub(super) fn parse_camera(&mut self, kw: Tok) -> PResult<Camera> {
+        self.expect_open("camera")?;
+        let t = self.next()?;
+        if let TokenKind::Ident(sym) = t.kind {
+            if let Some(Value::Camera(c)) = self.scopes.lookup(sym) {
+                let mut cam = (**c).clone();
+                loop {
+                    let t = self.next()?;
+                    if t.is(Punct::RBrace) {
+                        return Ok(cam);
+                    }
+                    match t.keyword() {
+                        Some(k) if is_transform_keyword(k) => {
+                            let (_, tr) = self.parse_transform_statement(t)?;
+                            transform_camera(&mut cam, &tr);
+                        }
+                        _ => return self.no_matching("camera", t),
+                    }
+                }
+            }
+        }
+        self.unget(t);
+        let mut s = CameraSpec::default();
+        use Keyword::*;
+        loop {
+            let t = self.next()?;
+            let Some(k) = t.keyword() else {
+                if t.is(Punct::RBrace) {
+                    break;
+                }
+                return self.no_matching("camera", t);
+            };
+            match k {
+                Perspective => s.projection = Projection::Perspective,
+                Orthographic => s.projection = Projection::Orthographic,
+                Fisheye | UltraWideAngle | Omnimax | Panoramic | Spherical | Cylinder | MeshCamera => {
+                    return Err(self.diag(Diagnostic::unsupported(t.span, &format!("the {} camera", k.as_str()))))
+                }
+                Location => s.location = self.parse_vector()?,
+                Direction => s.direction = self.parse_vector()?,
+                Up => {
+                    s.up = self.parse_vector()?;
+                    s.up_given = true;
+                }
+                Right => {
+                    s.right = self.parse_vector()?;
+                    s.right_given = true;
+                }
+                Sky => s.sky = self.parse_vector()?,
+                LookAt => s.look_at = Some(self.parse_vector()?),
+                Angle => {
+                    let a = self.parse_float()?;
+                    if a < 0.0 {
+                        return self.err(t.span, "Negative viewing angle.");
+                    }
+                    s.angle = Some(a);
+                }
+                Aperture => {
+                    let a = self.parse_float()?;
+                    if a > 0.0 {
+                        return Err(self.diag(Diagnostic::unsupported(t.span, "focal blur (aperture)")));
+                    }
+                }
+                FocalPoint => {
+                    self.parse_vector()?;
+                }
+                BlurSamples => {
+                    self.parse_float()?;
+                    if self.accept(Punct::Comma)? {
+                        self.parse_float()?;
+                    }
+                }
+                Confidence | Variance => {
+                    self.parse_float()?;
+                }
+                Normal => return Err(self.diag(Diagnostic::unsupported(t.span, "camera normal"))),
+                _ if is_transform_keyword(k) => {
+                    let (_, tr) = self.parse_transform_statement(t)?;
+                    s.transform = Some(match s.transform {
+                        Some(old) => old.then(&tr),
+                        None => tr,
+                    });
+                }
+                _ => return self.no_matching("camera", t),
+            }
+        }
+        self.resolve_camera(s, kw)
+    }
+
+    fn resolve_camera(&mut self, s: CameraSpec, kw: Tok) -> PResult<Camera> {
+        let mut cam = Camera {
+            projection: s.projection,
+            location: s.location,
+            direction: s.direction,
+            up: s.up,
+            right: s.right,
+        };
+        if let Some(a) = s.angle {
+            if a >= 180.0 {
+                return self.err(kw.span, "Viewing angle has to be smaller than 180 degrees.");
+            }
+            if a > 0.0 {
+                let len = cam.right.length() / (2.0 * (a.to_radians() / 2.0).tan());
+                cam.direction = cam.direction.normalize() * len;
+            }
+        }
+        if let Some(look_at) = s.look_at {
+            let (dl, ul, rl) = (cam.direction.length(), cam.up.length(), cam.right.length());
+            let handed = cam.up.cross(cam.direction).dot(cam.right);
+            let to = look_at - cam.location;
+            if to.length_squared() < 1e-10 {
+                return self.err(kw.span, "Camera location and look_at point must be different.");
+            }
+            let d = to.normalize();
+            let mut r = s.sky.cross(d);
+            if r.x.abs() < 1e-10 && r.y.abs() < 1e-10 && r.z.abs() < 1e-10 {
+                self.warn(kw.span, "Camera look_at is parallel to sky; keeping the old right vector.");
+                r = cam.right;
+            }
+            let r = r.normalize();
+            let u = d.cross(r);
+            cam.direction = d * dl;
+            cam.right = if handed > 0.0 { r * rl } else { r * -rl };
+            cam.up = u * ul;
+        }
+        if cam.projection == Projection::Orthographic && ((!s.up_given && !s.right_given) || s.angle.is_some()) {
+            let k1 = (s.look_at.unwrap_or(DVec3::Z) - s.location).length();
+            let k2 = cam.direction.length();
+            if k1 > 1e-10 && k2 > 1e-10 {
+                cam.right *= k1 / k2;
+                cam.up *= k1 / k2;
+            }
+        }
+        if let Some(t) = s.transform {
+            transform_camera(&mut cam, &t);
+        }
+        Ok(cam)
+    }
+}
+
+fn transform_camera(cam: &mut Camera, t: &Transform) {
+    cam.location = t.point(cam.location);
+    cam.direction = t.direction(cam.direction);
+    cam.up = t.direction(cam.up);
+    cam.right = t.direction(cam.right);
+}

@@ -1,0 +1,226 @@
+//! The evaluating parser: a recursive-descent scene parser that pulls tokens
+//! from a directive-executing token stream and builds IR values as it reads,
+//! the way POV-Ray itself parses. Directives and macro calls may therefore
+//! stand anywhere a token may.
+//!
+//! The work is split by topic: `stream` (cursors, directives and macro
+//! expansion at token level), `directives`, `expr` (numeric and string
+//! expressions), `colour`, `objects`, `texture`, `camera`, `light`,
+//! `settings`, and `scene` (the top level).
+
+mod camera;
+mod colour;
+mod directives;
+mod expr;
+mod functions;
+mod light;
+mod objects;
+mod scene;
+mod settings;
+mod stream;
+mod texture;
+mod transform;
+
+use crate::diagnostic::Diagnostic;
+use crate::intern::Interner;
+use crate::limits::Limits;
+use crate::source::SourceMap;
+use crate::symbols::Scopes;
+use rovray_scene::{Finish, LanguageVersion, Pigment, Scene, Texture};
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use stream::{Cond, Cursor, Pending};
+
+/// Result of a parsing step; the first error ends the parse, as in POV-Ray.
+pub type PResult<T> = Result<T, Box<Diagnostic>>;
+
+/// What the front end needs to know from the command line.
+#[derive(Clone, Debug)]
+pub struct ParseOptions {
+    /// Folders searched for `#include` files after the working folder.
+    pub library_paths: Vec<PathBuf>,
+    /// Folder relative names are resolved against first.
+    pub working_dir: PathBuf,
+    /// `image_width`.
+    pub width: u32,
+    /// `image_height`.
+    pub height: u32,
+    /// `clock`.
+    pub clock: f64,
+    /// Whether a clock was given (`clock_on`).
+    pub clock_on: bool,
+    /// `frame_number`, `initial_frame`, `final_frame`.
+    pub frames: (f64, f64, f64),
+    /// `initial_clock`, `final_clock`, `clock_delta`.
+    pub clocks: (f64, f64, f64),
+    /// `Declare=NAME=VALUE` options.
+    pub declares: Vec<(String, f64)>,
+    /// Initial language version (`+MV`), in hundredths.
+    pub version: Option<u32>,
+    /// Resource limits.
+    pub limits: Limits,
+}
+
+impl Default for ParseOptions {
+    fn default() -> Self {
+        ParseOptions {
+            library_paths: Vec::new(),
+            working_dir: PathBuf::from("."),
+            width: 160,
+            height: 120,
+            clock: 0.0,
+            clock_on: false,
+            frames: (0.0, 0.0, 0.0),
+            clocks: (0.0, 0.0, 0.0),
+            declares: Vec::new(),
+            version: None,
+            limits: Limits::default(),
+        }
+    }
+}
+
+/// The defaults `#default` changes.
+#[derive(Clone)]
+struct Defaults {
+    pigment: Pigment,
+    finish: Finish,
+}
+
+impl Defaults {
+    fn texture(&self) -> Texture {
+        Texture {
+            layers: vec![rovray_scene::Layer {
+                pigment: self.pigment.clone(),
+                finish: self.finish.clone(),
+            }],
+        }
+    }
+}
+
+/// The parser-evaluator for one scene.
+pub struct Parser {
+    sources: SourceMap,
+    interner: Interner,
+    scopes: Scopes,
+    cursors: Vec<Cursor>,
+    pushback: Vec<Pending>,
+    conds: Vec<Cond>,
+    /// Directives are not executed at this cursor depth (top level of a
+    /// numeric `#declare` right-hand side).
+    directive_block: Option<usize>,
+    /// Lexed include files by path, reused when included again.
+    file_cache: HashMap<PathBuf, rovray_scene::FileId>,
+    options: ParseOptions,
+    version: LanguageVersion,
+    defaults: Defaults,
+    scene: Scene,
+    camera_seen: bool,
+    assumed_gamma_seen: bool,
+    warnings: Vec<Diagnostic>,
+    unsupported: Vec<Diagnostic>,
+    /// `seed()` streams.
+    random_streams: Vec<u32>,
+    loop_iterations: u64,
+    /// Nesting of `{ }` in the tokens read so far (for recovery).
+    brace_depth: i64,
+    /// A value already evaluated that the next primary expression starts with.
+    primed: Option<(crate::value::Num, rovray_scene::Span)>,
+    /// Text written by `#debug`.
+    debug_output: String,
+    /// Whether `#debug` text also goes to stderr as it is produced.
+    echo_debug: bool,
+}
+
+/// What parsing produced.
+pub struct ParseOutcome {
+    /// The scene, if parsing succeeded.
+    pub result: Result<Scene, Box<Diagnostic>>,
+    /// Valid features rovray cannot render yet.
+    pub unsupported: Vec<Diagnostic>,
+    /// Warnings.
+    pub warnings: Vec<Diagnostic>,
+    /// Every file read, for rendering diagnostics.
+    pub sources: SourceMap,
+    /// Text written by `#debug`.
+    pub debug_output: String,
+}
+
+impl Parser {
+    /// A parser with the given options.
+    pub fn new(options: ParseOptions) -> Self {
+        let mut version = LanguageVersion::default();
+        if let Some(v) = options.version {
+            version = LanguageVersion { number: v, explicit: true };
+        }
+        Parser {
+            sources: SourceMap::default(),
+            interner: Interner::default(),
+            scopes: Scopes::default(),
+            cursors: Vec::new(),
+            pushback: Vec::new(),
+            conds: Vec::new(),
+            directive_block: None,
+            file_cache: HashMap::new(),
+            options,
+            version,
+            defaults: Defaults {
+                pigment: Pigment::default(),
+                finish: Finish::default(),
+            },
+            scene: Scene::default(),
+            camera_seen: false,
+            assumed_gamma_seen: false,
+            warnings: Vec::new(),
+            unsupported: Vec::new(),
+            random_streams: Vec::new(),
+            loop_iterations: 0,
+            brace_depth: 0,
+            primed: None,
+            debug_output: String::new(),
+            echo_debug: false,
+        }
+    }
+
+    /// Also writes `#debug` text to stderr as it is produced.
+    pub fn echo_debug(mut self, on: bool) -> Self {
+        self.echo_debug = on;
+        self
+    }
+
+    /// Parses the scene file at `path` (shown in messages as `name`).
+    pub fn parse_file(mut self, path: PathBuf, name: String) -> ParseOutcome {
+        let result = self.run(path, name);
+        self.finish(result)
+    }
+
+    /// Parses scene text given directly (tests, `-` input).
+    pub fn parse_text(mut self, text: &str, name: &str) -> ParseOutcome {
+        let result = self
+            .open_text(text.to_string(), PathBuf::from(name), name.to_string())
+            .and_then(|file| self.run_file(file));
+        self.finish(result)
+    }
+
+    fn run(&mut self, path: PathBuf, name: String) -> PResult<Scene> {
+        let text = std::fs::read(&path).map_err(|e| {
+            Box::new(Diagnostic::error(
+                rovray_scene::Span::default(),
+                format!("cannot read {}: {e}", path.display()),
+            ))
+        })?;
+        let text = String::from_utf8_lossy(&text).into_owned();
+        let file = self.open_text(text, path, name)?;
+        self.run_file(file)
+    }
+
+    fn finish(self, result: PResult<Scene>) -> ParseOutcome {
+        ParseOutcome {
+            result,
+            unsupported: self.unsupported,
+            warnings: self.warnings,
+            sources: self.sources,
+            debug_output: self.debug_output,
+        }
+    }
+}

@@ -1,0 +1,202 @@
+//! The top level of a scene file, values declared from scene keywords, and
+//! recovery after features rovray does not support yet.
+
+use super::objects::is_object_keyword;
+use super::stream::Tok;
+use super::{PResult, Parser};
+use crate::diagnostic::{Diagnostic, Kind};
+use crate::keywords::Keyword;
+use crate::lexer::{Punct, TokenKind};
+use crate::lower::lower_object;
+use crate::value::{Num, Value};
+use rovray_scene::{FileId, Object, Scene};
+use std::rc::Rc;
+
+impl Parser {
+    /// Parses the main file whose cursor is open and returns the scene.
+    pub(super) fn run_file(&mut self, _file: FileId) -> PResult<Scene> {
+        self.predeclare();
+        loop {
+            let t = self.next()?;
+            if t.kind == TokenKind::Eof {
+                if let Some(open) = self.conds.last() {
+                    return self.err(open.span, "End of file reached but #end expected.");
+                }
+                break;
+            }
+            let depth = self.brace_depth;
+            if let Err(d) = self.top_level_item(t) {
+                if d.kind != Kind::Unsupported {
+                    return Err(d);
+                }
+                self.unsupported.push(*d);
+                self.resync(depth)?;
+            }
+        }
+        let mut scene = std::mem::take(&mut self.scene);
+        scene.version = self.version;
+        if scene.objects.is_empty() && scene.lights.is_empty() && self.unsupported.is_empty() {
+            self.warn(rovray_scene::Span::default(), "No objects in scene.");
+        }
+        Ok(scene)
+    }
+
+    /// Skips tokens (still running directives) until the brace depth is back to `depth`.
+    pub(super) fn resync(&mut self, depth: i64) -> PResult<()> {
+        while self.brace_depth > depth {
+            let t = self.next()?;
+            if t.kind == TokenKind::Eof {
+                self.unget(t);
+                break;
+            }
+        }
+        Ok(())
+    }
+
+    fn predeclare(&mut self) {
+        let o = self.options.clone();
+        let values = [
+            ("image_width", o.width as f64),
+            ("image_height", o.height as f64),
+            ("frame_number", o.frames.0),
+            ("initial_frame", o.frames.1),
+            ("final_frame", o.frames.2),
+            ("initial_clock", o.clocks.0),
+            ("final_clock", o.clocks.1),
+            ("clock_delta", o.clocks.2),
+        ];
+        for (name, v) in values {
+            let sym = self.interner.intern(name);
+            self.scopes.set_global(sym, Value::Num(Num::float(v)));
+        }
+        for (name, v) in &o.declares {
+            let sym = self.interner.intern(name);
+            self.scopes.set_global(sym, Value::Num(Num::float(*v)));
+        }
+    }
+
+    fn top_level_item(&mut self, t: Tok) -> PResult<()> {
+        use Keyword::*;
+        match t.kind {
+            TokenKind::Keyword(k) if is_object_keyword(k) => {
+                self.unget(t);
+                let o = self.parse_object()?;
+                self.add_object(o);
+                Ok(())
+            }
+            TokenKind::Keyword(Camera) => {
+                if self.camera_seen {
+                    self.warn(t.span, "More than one camera in scene. Ignoring previous camera(s).");
+                }
+                self.camera_seen = true;
+                self.scene.camera = self.parse_camera(t)?;
+                Ok(())
+            }
+            TokenKind::Keyword(GlobalSettings) => self.parse_global_settings(t),
+            TokenKind::Keyword(Background) => self.parse_background(t),
+            TokenKind::Keyword(Default) => self.default_directive(),
+            TokenKind::Keyword(k @ (Fog | Rainbow | SkySphere | Media | Photons | Radiosity)) => {
+                self.skip_unsupported_block(t, k.as_str())
+            }
+            TokenKind::Keyword(MaxTraceLevel) => {
+                self.warn(t.span, "max_trace_level belongs in global_settings.");
+                self.scene.settings.max_trace_level = (self.parse_float()? as i64).clamp(1, 256) as u32;
+                Ok(())
+            }
+            TokenKind::Keyword(k @ (Declare | Include | Version)) => {
+                self.warn(t.span, format!("Should have '#' before '{}'.", k.as_str()));
+                self.directive(k, t)
+            }
+            TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
+                Some(Value::Object(o)) => {
+                    self.add_object((*o).clone());
+                    Ok(())
+                }
+                _ => self.expected("'object or directive'", t),
+            },
+            _ => self.expected("'object or directive'", t),
+        }
+    }
+
+    /// Finishes an object (default textures, inheritance) and adds it and
+    /// the light sources inside it to the scene.
+    fn add_object(&mut self, o: Object) {
+        let default = Rc::new(self.defaults.texture());
+        let (object, lights) = lower_object(o, &default);
+        self.scene.lights.extend(lights);
+        if let Some(object) = object {
+            self.scene.objects.push(object);
+        }
+    }
+
+    /// A value declared from a scene keyword (`#declare P = pigment { … }`).
+    pub(super) fn parse_scene_value(&mut self, t: Tok) -> PResult<Value> {
+        use Keyword::*;
+        let Some(k) = t.keyword() else {
+            return self.expected("'RValue to declare'", t);
+        };
+        Ok(match k {
+            _ if is_object_keyword(k) => Value::Object(Rc::new(self.parse_object()?)),
+            Texture => {
+                self.next()?;
+                Value::Texture(Rc::new(self.parse_layered_textures()?))
+            }
+            Pigment => {
+                self.next()?;
+                self.expect_open("pigment")?;
+                let base = self.defaults.pigment.clone();
+                Value::Pigment(Rc::new(self.parse_pigment_body(base)?))
+            }
+            Finish => {
+                self.next()?;
+                self.expect_open("finish")?;
+                let base = self.defaults.finish.clone();
+                Value::Finish(Rc::new(self.parse_finish_body(base)?))
+            }
+            Interior => {
+                self.next()?;
+                self.expect_open("interior")?;
+                Value::Interior(Rc::new(self.parse_interior_body(rovray_scene::Interior::default())?))
+            }
+            Camera => {
+                let kw = self.next()?;
+                Value::Camera(Rc::new(self.parse_camera(kw)?))
+            }
+            ColorMap => {
+                self.next()?;
+                Value::ColourMap(Rc::new(self.parse_colour_map()?))
+            }
+            Transform => {
+                self.next()?;
+                Value::Transform(Rc::new(self.parse_transform_value()?))
+            }
+            Normal | Function | Spline | Media | Density | Fog | Rainbow | SkySphere | Material
+            | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
+                self.next()?;
+                return self.unsupported_value(t, k.as_str());
+            }
+            _ => return self.expected("'RValue to declare'", t),
+        })
+    }
+
+    /// Consumes `[( … )] [{ … }]` after an unsupported value keyword and
+    /// reports it.
+    pub(super) fn unsupported_value<T>(&mut self, t: Tok, what: &str) -> PResult<T> {
+        if self.accept(Punct::LParen)? {
+            let mut depth = 1;
+            while depth > 0 {
+                let x = self.next()?;
+                match x.kind {
+                    TokenKind::Punct(Punct::LParen) => depth += 1,
+                    TokenKind::Punct(Punct::RParen) => depth -= 1,
+                    TokenKind::Eof => return self.expected("')'", x),
+                    _ => {}
+                }
+            }
+        }
+        if self.accept(Punct::LBrace)? {
+            self.skip_balanced()?;
+        }
+        Err(self.diag(Diagnostic::unsupported(t.span, what)))
+    }
+}

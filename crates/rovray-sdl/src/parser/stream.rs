@@ -1,0 +1,524 @@
+//! The token stream the parser reads: a stack of cursors over lexed files
+//! (the scene, include files, macro bodies), a push-back stack, and the
+//! execution of directives and macro calls as tokens are pulled.
+
+use super::{PResult, Parser};
+use crate::diagnostic::{Diagnostic, Origin};
+use crate::intern::Sym;
+use crate::keywords::Keyword;
+use crate::lexer::{lex, Punct, Token, TokenKind};
+use crate::source::SourceFile;
+use crate::value::{MacroDef, Value};
+use rovray_scene::{FileId, Span};
+use std::path::PathBuf;
+use std::rc::Rc;
+
+/// A token handed to the parser, with its file span and index.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tok {
+    /// What it is.
+    pub kind: TokenKind,
+    /// Where it is.
+    pub span: Span,
+    /// Its index in its file's token vector.
+    pub index: u32,
+}
+
+impl Tok {
+    /// Whether this is the punctuation `p`.
+    pub fn is(&self, p: Punct) -> bool {
+        self.kind == TokenKind::Punct(p)
+    }
+
+    /// Whether this is the keyword `k`.
+    pub fn is_kw(&self, k: Keyword) -> bool {
+        self.kind == TokenKind::Keyword(k)
+    }
+
+    /// The keyword, if it is one.
+    pub fn keyword(&self) -> Option<Keyword> {
+        match self.kind {
+            TokenKind::Keyword(k) => Some(k),
+            _ => None,
+        }
+    }
+}
+
+/// Why a cursor exists.
+pub(super) enum CursorKind {
+    Main,
+    Include { name: String, at: Span },
+    Macro { name: String, call: Span },
+}
+
+/// A read position in one file's tokens.
+pub(super) struct Cursor {
+    pub file: FileId,
+    pub tokens: Rc<Vec<Token>>,
+    pub pos: usize,
+    /// Reading stops here (the `#` of a macro's `#end`, or the file's end).
+    pub end: usize,
+    pub kind: CursorKind,
+}
+
+/// An open directive block.
+#[derive(Clone, Debug)]
+pub(super) enum CondKind {
+    /// Inside the taken branch of `#if`/`#ifdef`/`#ifndef`, or inside `#else`.
+    If,
+    /// Inside a `#while` body; `pos` is the index of the `#` of `#while`.
+    While { pos: usize },
+    /// Inside a `#for` body.
+    For { var: Sym, end: f64, step: f64, body: usize },
+    /// Inside a `#switch`; `executing` once a clause matched.
+    Switch { value: f64, executing: bool },
+    /// Inside a macro body.
+    Macro,
+}
+
+/// An entry of the conditional stack.
+#[derive(Clone, Debug)]
+pub(super) struct Cond {
+    pub kind: CondKind,
+    /// Cursor depth when the block was opened.
+    pub depth: usize,
+    /// The opening directive.
+    pub span: Span,
+}
+
+/// A pushed-back token; unprocessed ones still go through directive handling.
+pub(super) struct Pending {
+    pub tok: Tok,
+    pub processed: bool,
+}
+
+/// Directive keywords (after `#`).
+pub(super) fn is_directive(k: Keyword) -> bool {
+    use Keyword::*;
+    matches!(
+        k,
+        Declare | Local | Undef | Ifdef | Ifndef | If | Elseif | Else | End | While | For
+            | Switch | Case | Range | Break | Macro | Include | Version | Default | Debug
+            | Warning | Error | Fopen | Fclose | Read | Write | Render | Statistics
+    )
+}
+
+impl Parser {
+    /// Lexes `text` as a new source file and makes it the main cursor.
+    pub(super) fn open_text(&mut self, text: String, path: PathBuf, name: String) -> PResult<FileId> {
+        let file = self.add_file(text, path, name)?;
+        self.push_cursor(file, CursorKind::Main);
+        Ok(file)
+    }
+
+    /// Lexes a file and registers it; lexical errors point into it.
+    pub(super) fn add_file(&mut self, text: String, path: PathBuf, name: String) -> PResult<FileId> {
+        match lex(&text, &mut self.interner) {
+            Ok(lexed) => Ok(self.sources.add(SourceFile::new(
+                name,
+                path,
+                text,
+                lexed.tokens,
+                lexed.strings,
+            ))),
+            Err(e) => {
+                let file = self.sources.add(SourceFile::new(name, path, text, Vec::new(), Vec::new()));
+                Err(self.diag(Diagnostic::error(Span::new(file, e.offset, e.offset + e.len), e.message)))
+            }
+        }
+    }
+
+    pub(super) fn push_cursor(&mut self, file: FileId, kind: CursorKind) {
+        let tokens = self.sources.get(file).tokens.clone();
+        let end = tokens.len();
+        self.cursors.push(Cursor { file, tokens, pos: 0, end, kind });
+    }
+
+    /// Pushes a cursor over a macro body.
+    pub(super) fn push_macro_cursor(&mut self, def: &MacroDef, name: String, call: Span) {
+        let tokens = self.sources.get(def.file).tokens.clone();
+        self.cursors.push(Cursor {
+            file: def.file,
+            tokens,
+            pos: def.body_start,
+            end: def.body_end,
+            kind: CursorKind::Macro { name, call },
+        });
+    }
+
+    /// Attaches the macro/include chain of the current position to a diagnostic.
+    pub(super) fn diag(&self, mut d: Diagnostic) -> Box<Diagnostic> {
+        if d.origins.is_empty() {
+            d.origins = self.origins();
+        }
+        Box::new(d)
+    }
+
+    /// The chain of macro calls and includes at the current position.
+    pub(super) fn origins(&self) -> Vec<Origin> {
+        self.cursors
+            .iter()
+            .rev()
+            .filter_map(|c| match &c.kind {
+                CursorKind::Main => None,
+                CursorKind::Include { name, at } => Some(Origin::Include { name: name.clone(), at: *at }),
+                CursorKind::Macro { name, call } => Some(Origin::Macro { name: name.clone(), call: *call }),
+            })
+            .collect()
+    }
+
+    /// An error at `span` with the current chain.
+    pub(super) fn err<T>(&self, span: Span, message: impl Into<String>) -> PResult<T> {
+        Err(self.diag(Diagnostic::error(span, message)))
+    }
+
+    /// Records a warning.
+    pub(super) fn warn(&mut self, span: Span, message: impl Into<String>) {
+        let d = self.diag(Diagnostic::warning(span, message));
+        self.warnings.push(*d);
+    }
+
+    /// The next token of the current cursor, without directive handling.
+    /// Macro bodies and include files that end are closed on the way.
+    pub(super) fn next_raw(&mut self) -> PResult<Tok> {
+        loop {
+            let c = self.cursors.last_mut().expect("a cursor is open");
+            if c.pos >= c.end {
+                // Only macro cursors end before their file's Eof token.
+                self.end_macro()?;
+                continue;
+            }
+            let t = c.tokens[c.pos];
+            let tok = Tok {
+                kind: t.kind,
+                span: Span::new(c.file, t.start, t.end),
+                index: c.pos as u32,
+            };
+            if t.kind == TokenKind::Eof {
+                match c.kind {
+                    CursorKind::Main => return Ok(tok),
+                    CursorKind::Include { .. } => {
+                        self.end_include(tok.span)?;
+                        continue;
+                    }
+                    CursorKind::Macro { .. } => {
+                        return self.err(tok.span, "End of file reached inside a macro body.")
+                    }
+                }
+            }
+            c.pos += 1;
+            return Ok(tok);
+        }
+    }
+
+    /// Checks that no directive block opened in the closing cursor is left open.
+    fn check_blocks_closed(&self, at: Span) -> PResult<()> {
+        let depth = self.cursors.len();
+        if let Some(open) = self.conds.iter().rev().find(|c| c.depth == depth && !matches!(c.kind, CondKind::Macro)) {
+            let what = match open.kind {
+                CondKind::While { .. } => "#while",
+                CondKind::For { .. } => "#for",
+                CondKind::Switch { .. } => "#switch",
+                _ => "#if",
+            };
+            return Err(self.diag(
+                Diagnostic::error(open.span, format!("{what} has no matching #end in this file or macro"))
+                    .with_note(format!("reached the end at {}", self.sources.describe(at))),
+            ));
+        }
+        Ok(())
+    }
+
+    fn end_include(&mut self, at: Span) -> PResult<()> {
+        self.check_blocks_closed(at)?;
+        self.cursors.pop();
+        self.scopes.pop();
+        Ok(())
+    }
+
+    /// Leaves the macro body the current cursor reads.
+    pub(super) fn end_macro(&mut self) -> PResult<()> {
+        let c = self.cursors.last().expect("cursor");
+        let at = Span::new(c.file, c.tokens[c.end.min(c.tokens.len() - 1)].start, c.tokens[c.end.min(c.tokens.len() - 1)].end);
+        self.check_blocks_closed(at)?;
+        let depth = self.cursors.len();
+        while let Some(top) = self.conds.last() {
+            if top.depth < depth {
+                break;
+            }
+            self.conds.pop();
+        }
+        self.cursors.pop();
+        self.scopes.pop();
+        Ok(())
+    }
+
+    /// Whether `#` is executed as a directive at the current position.
+    fn directives_blocked(&self) -> bool {
+        self.directive_block == Some(self.cursors.len())
+    }
+
+    /// Runs `f` with directives disabled at the current cursor depth (the
+    /// top level of numeric declarations, where POV-Ray does the same).
+    pub(super) fn with_directives_blocked<T>(&mut self, f: impl FnOnce(&mut Self) -> PResult<T>) -> PResult<T> {
+        let saved = self.directive_block.replace(self.cursors.len());
+        let r = f(self);
+        self.directive_block = saved;
+        r
+    }
+
+    /// Runs `f` with directives enabled again (inside parentheses and brackets).
+    pub(super) fn with_directives_enabled<T>(&mut self, f: impl FnOnce(&mut Self) -> PResult<T>) -> PResult<T> {
+        let saved = self.directive_block.take();
+        let r = f(self);
+        self.directive_block = saved;
+        r
+    }
+
+    /// The next token for the parser: directives are executed and macro
+    /// calls expanded before it is returned.
+    pub(super) fn next(&mut self) -> PResult<Tok> {
+        loop {
+            let (tok, processed) = match self.pushback.pop() {
+                Some(p) => (p.tok, p.processed),
+                None => (self.next_raw()?, false),
+            };
+            if processed {
+                return Ok(tok);
+            }
+            match tok.kind {
+                TokenKind::Punct(Punct::LBrace) => {
+                    self.brace_depth += 1;
+                    return Ok(tok);
+                }
+                TokenKind::Punct(Punct::RBrace) => {
+                    self.brace_depth -= 1;
+                    return Ok(tok);
+                }
+                TokenKind::Punct(Punct::Hash) => {
+                    if self.directives_blocked() {
+                        return Ok(tok);
+                    }
+                    let d = self.next_raw()?;
+                    match d.kind {
+                        TokenKind::Keyword(k) if is_directive(k) => self.directive(k, tok)?,
+                        // A `#` before anything else is dropped.
+                        _ => self.pushback.push(Pending { tok: d, processed: false }),
+                    }
+                }
+                TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
+                    Some(Value::Macro(m)) => {
+                        let m = m.clone();
+                        self.invoke_macro(m, tok)?;
+                    }
+                    Some(Value::Unsupported(d)) => {
+                        let mut use_site = Diagnostic { span: tok.span, origins: Vec::new(), ..(**d).clone() };
+                        use_site.notes.push(format!(
+                            "'{}' was declared at {}",
+                            self.interner.name(sym),
+                            self.sources.describe(d.span)
+                        ));
+                        return Err(self.diag(use_site));
+                    }
+                    _ => return Ok(tok),
+                },
+                _ => return Ok(tok),
+            }
+        }
+    }
+
+    /// Gives a token back; the next `next()` returns it again.
+    pub(super) fn unget(&mut self, tok: Tok) {
+        let processed = !tok.is(Punct::Hash);
+        self.pushback.push(Pending { tok, processed });
+    }
+
+    /// The next token, left in the stream.
+    pub(super) fn peek(&mut self) -> PResult<Tok> {
+        let t = self.next()?;
+        self.unget(t);
+        Ok(t)
+    }
+
+    /// Consumes the next token if it is the punctuation `p`.
+    pub(super) fn accept(&mut self, p: Punct) -> PResult<bool> {
+        let t = self.next()?;
+        if t.is(p) {
+            Ok(true)
+        } else {
+            self.unget(t);
+            Ok(false)
+        }
+    }
+
+    /// Consumes the next token if it is the keyword `k`.
+    pub(super) fn accept_kw(&mut self, k: Keyword) -> PResult<Option<Tok>> {
+        let t = self.next()?;
+        if t.is_kw(k) {
+            Ok(Some(t))
+        } else {
+            self.unget(t);
+            Ok(None)
+        }
+    }
+
+    /// Consumes an optional comma.
+    pub(super) fn opt_comma(&mut self) -> PResult<()> {
+        self.accept(Punct::Comma).map(|_| ())
+    }
+
+    /// Requires the punctuation `p`.
+    pub(super) fn expect(&mut self, p: Punct) -> PResult<Tok> {
+        let t = self.next()?;
+        if t.is(p) {
+            Ok(t)
+        } else {
+            self.expected(&format!("'{}'", p.as_str()), t)
+        }
+    }
+
+    /// `Expected 'what', <token> found instead`.
+    pub(super) fn expected<T>(&self, what: &str, found: Tok) -> PResult<T> {
+        let mut d = Diagnostic::error(
+            found.span,
+            format!("Expected {what}, {} found instead", self.describe(found)),
+        );
+        if let Some(hint) = self.hint_for(found) {
+            d = d.with_note(hint);
+        }
+        Err(self.diag(d))
+    }
+
+    /// `No matching } in 'block', <token> found instead`.
+    pub(super) fn no_matching<T>(&self, block: &str, found: Tok) -> PResult<T> {
+        let mut d = Diagnostic::error(
+            found.span,
+            format!("No matching }} in '{block}', {} found instead", self.describe(found)),
+        );
+        if let Some(hint) = self.hint_for(found) {
+            d = d.with_note(hint);
+        }
+        Err(self.diag(d))
+    }
+
+    /// Requires `{` after a block keyword.
+    pub(super) fn expect_open(&mut self, block: &str) -> PResult<Tok> {
+        let t = self.next()?;
+        if t.is(Punct::LBrace) {
+            Ok(t)
+        } else {
+            let d = Diagnostic::error(
+                t.span,
+                format!("Missing {{ after '{block}', {} found instead", self.describe(t)),
+            );
+            Err(self.diag(d))
+        }
+    }
+
+    /// How POV-Ray's messages describe a token.
+    pub(super) fn describe(&self, t: Tok) -> String {
+        match t.kind {
+            TokenKind::Number(_) => "float function 'float constant'".into(),
+            TokenKind::Str(_) => "string literal".into(),
+            TokenKind::Eof => "End of File".into(),
+            TokenKind::Punct(Punct::Comma) => ", ".into(),
+            TokenKind::Punct(p) => p.as_str().into(),
+            TokenKind::Keyword(k) => describe_keyword(k),
+            TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
+                None => format!("undeclared identifier '{}'", self.interner.name(sym)),
+                Some(Value::Num(n)) => match n.n {
+                    1 => "float function 'float identifier'".into(),
+                    3 => "vector function 'vector identifier'".into(),
+                    5 => "color function 'color identifier'".into(),
+                    2 => "uv vector identifier".into(),
+                    _ => "4d-vector identifier".into(),
+                },
+                Some(v) => format!("{} identifier", v.type_name()),
+            },
+        }
+    }
+
+    /// A hint for classic mistakes.
+    fn hint_for(&self, t: Tok) -> Option<String> {
+        let TokenKind::Ident(sym) = t.kind else { return None };
+        if self.scopes.lookup(sym).is_some() {
+            return None;
+        }
+        let name = self.interner.name(sym);
+        let include = if name.starts_with("T_") || name.starts_with("M_") {
+            "textures.inc, metals.inc or woods.inc"
+        } else if name.starts_with(|c: char| c.is_ascii_uppercase()) {
+            "colors.inc"
+        } else {
+            return Some(format!("'{name}' is not declared at this point"));
+        };
+        Some(format!("'{name}' is not declared here; did you forget #include \"{include}\"?"))
+    }
+
+    /// Reads a macro call's arguments and starts reading its body.
+    fn invoke_macro(&mut self, def: Rc<MacroDef>, name_tok: Tok) -> PResult<()> {
+        let name = self.interner.name(def.name).to_string();
+        if self.cursors.len() >= self.options.limits.max_nesting {
+            return self.err(
+                name_tok.span,
+                format!(
+                    "Too many nested macro calls and include files (limit {}); is `{name}` recursing without end?",
+                    self.options.limits.max_nesting
+                ),
+            );
+        }
+        self.expect(Punct::LParen)?;
+        let mut args = Vec::with_capacity(def.params.len());
+        for i in 0..def.params.len() {
+            if i > 0 {
+                self.opt_comma()?;
+            }
+            let t = self.peek()?;
+            if t.is(Punct::RParen) {
+                return self.err(
+                    t.span,
+                    format!("Expected {} parameters but only {} found.", def.params.len(), i),
+                );
+            }
+            args.push(self.parse_macro_argument()?);
+        }
+        let close = self.next()?;
+        if !close.is(Punct::RParen) {
+            return self.expected("')'", close);
+        }
+        let call = name_tok.span.to(close.span);
+        self.scopes.push();
+        for (&param, arg) in def.params.iter().zip(args) {
+            match arg {
+                super::expr::MacroArg::Ref(place) => self.scopes.alias(param, place),
+                super::expr::MacroArg::Value(v) => self.scopes.bind_local(param, v),
+            }
+        }
+        self.push_macro_cursor(&def, name, call);
+        self.conds.push(Cond {
+            kind: CondKind::Macro,
+            depth: self.cursors.len(),
+            span: call,
+        });
+        Ok(())
+    }
+}
+
+/// How POV-Ray's messages describe a keyword.
+fn describe_keyword(k: Keyword) -> String {
+    use Keyword::*;
+    let word = k.as_str();
+    match k {
+        X | Y | Z | Vcross | Vnormalize | Vrotate | VaxisRotate | Vturbulence | Trace | MinExtent
+        | MaxExtent => format!("vector function '{word}'"),
+        Rgb | Rgbf | Rgbt | Rgbft | Srgb | Srgbf | Srgbt | Srgbft | Red | Green | Blue | Filter
+        | Transmit | Gray | Alpha => format!("color keyword '{word}'"),
+        Abs | Acos | Acosh | Asc | Asin | Asinh | Atan | Atan2 | Atanh | BitwiseAnd | BitwiseOr
+        | BitwiseXor | Ceil | Clock | ClockOn | Cos | Cosh | Defined | Degrees | DimensionSize
+        | Dimensions | Div | Exp | False | FileExists | Floor | Inside | Int | Ln | Log | Max
+        | Min | Mod | No | Now | Off | On | Pi | Pow | Prod | Radians | Rand | Seed | Select
+        | Sin | Sinh | Sqrt | Strcmp | Strlen | Sum | Tan | Tanh | True | Val | Vdot
+        | Version | Vlength | Yes => format!("float function '{word}'"),
+        _ => word.to_string(),
+    }
+}

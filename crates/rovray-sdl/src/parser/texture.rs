@@ -1,0 +1,561 @@
+//! Textures, pigments, finishes, interiors, colour maps and `#default`.
+
+use super::stream::Tok;
+use super::transform::is_transform_keyword;
+use super::{PResult, Parser};
+use crate::diagnostic::Diagnostic;
+use crate::keywords::Keyword;
+use crate::lexer::{Punct, TokenKind};
+use crate::value::Value;
+use rovray_scene::{
+    BlendMap, Finish, Interior, Pattern, PatternKind, Pigment, Rgbft, Texture, Wave,
+};
+
+/// A pigment while its modifiers are being read.
+struct PigmentBuilder {
+    solid: Rgbft,
+    pattern: Option<Pattern>,
+    colour_map: Option<BlendMap<Rgbft>>,
+    list: Option<Vec<Pigment>>,
+}
+
+impl PigmentBuilder {
+    fn from(p: Pigment) -> Self {
+        let mut b = PigmentBuilder { solid: Rgbft::default(), pattern: None, colour_map: None, list: None };
+        match p {
+            Pigment::Solid(c) => b.solid = c,
+            Pigment::Colours { pattern, map } => {
+                b.pattern = Some(*pattern);
+                b.colour_map = Some(map);
+            }
+            Pigment::Pigments { pattern, map } => {
+                b.pattern = Some(*pattern);
+                b.list = Some(map.entries.into_iter().map(|(_, p)| p).collect());
+            }
+        }
+        b
+    }
+
+    fn build(self) -> Pigment {
+        let Some(pattern) = self.pattern else {
+            return Pigment::Solid(self.solid);
+        };
+        if let Some(list) = self.list {
+            let entries = list.into_iter().enumerate().map(|(i, p)| (i as f32, p)).collect();
+            return Pigment::Pigments { pattern: Box::new(pattern), map: BlendMap { entries } };
+        }
+        let map = self.colour_map.unwrap_or_else(|| default_colour_map(&pattern.kind));
+        Pigment::Colours { pattern: Box::new(pattern), map }
+    }
+}
+
+/// The colour map a pattern uses when none is given.
+fn default_colour_map(kind: &PatternKind) -> BlendMap<Rgbft> {
+    let c = |r, g, b| Rgbft::new(r, g, b, 0.0, 0.0);
+    let entries = match kind {
+        PatternKind::Checker => vec![(0.0, c(0.0, 0.0, 1.0)), (1.0, c(0.0, 1.0, 0.0))],
+        PatternKind::Gradient(_) => vec![(0.0, c(0.0, 0.0, 0.0)), (1.0, c(1.0, 1.0, 1.0))],
+    };
+    BlendMap { entries }
+}
+
+impl Parser {
+    /// Reads `{ … }` after a block keyword and records that the feature is
+    /// not supported; directives inside still run.
+    pub(super) fn skip_unsupported_block(&mut self, kw: Tok, feature: &str) -> PResult<()> {
+        self.expect_open(feature)?;
+        let mut depth = 1;
+        while depth > 0 {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::LBrace) => depth += 1,
+                TokenKind::Punct(Punct::RBrace) => depth -= 1,
+                TokenKind::Eof => return self.no_matching(feature, t),
+                _ => {}
+            }
+        }
+        self.unsupported_feature(kw.span, feature);
+        Ok(())
+    }
+
+    /// Records a valid feature rovray cannot render yet.
+    pub(super) fn unsupported_feature(&mut self, span: rovray_scene::Span, feature: &str) {
+        let d = self.diag(Diagnostic::unsupported(span, feature));
+        self.unsupported.push(*d);
+    }
+
+    /// `pigment { … }` after the `{`, starting from `base`.
+    pub(super) fn parse_pigment_body(&mut self, base: Pigment) -> PResult<Pigment> {
+        let mut b = PigmentBuilder::from(base);
+        let mut t = self.next()?;
+        if let TokenKind::Ident(sym) = t.kind {
+            if let Some(Value::Pigment(p)) = self.scopes.lookup(sym) {
+                b = PigmentBuilder::from((**p).clone());
+                t = self.next()?;
+            }
+        }
+        match t.kind {
+            TokenKind::Keyword(Keyword::Checker) => {
+                b = PigmentBuilder::from(Pigment::Solid(Rgbft::default()));
+                b.pattern = Some(Pattern::new(PatternKind::Checker));
+                let items = self.pattern_list(2)?;
+                if !items.is_empty() {
+                    b.list = Some(items);
+                }
+            }
+            TokenKind::Keyword(Keyword::Gradient) => {
+                let v = self.parse_vector()?;
+                b = PigmentBuilder::from(Pigment::Solid(Rgbft::default()));
+                b.pattern = Some(Pattern::new(PatternKind::Gradient(v.normalize_or_zero())));
+            }
+            TokenKind::Keyword(k) if is_pattern_keyword(k) => {
+                return Err(self.diag(Diagnostic::unsupported(t.span, &format!("the {} pattern", k.as_str()))));
+            }
+            _ if self.starts_colour(t) => {
+                self.unget(t);
+                b = PigmentBuilder::from(Pigment::Solid(self.parse_colour()?));
+            }
+            _ => self.unget(t),
+        }
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => return Ok(b.build()),
+                TokenKind::Keyword(k) if is_transform_keyword(k) => {
+                    let (_, tr) = self.parse_transform_statement(t)?;
+                    if let Some(p) = &mut b.pattern {
+                        p.transform(&tr);
+                    }
+                    if let Some(list) = &mut b.list {
+                        for p in list {
+                            p.transform(&tr);
+                        }
+                    }
+                }
+                TokenKind::Keyword(Keyword::ColorMap) => {
+                    let map = self.parse_colour_map()?;
+                    if b.pattern.is_none() || b.list.is_some() {
+                        return self.err(t.span, "Cannot use color_map with this pattern type.");
+                    }
+                    b.colour_map = Some(map);
+                }
+                TokenKind::Keyword(Keyword::QuickColor) => {
+                    self.parse_colour()?;
+                }
+                TokenKind::Keyword(k) if is_pattern_modifier(k) => {
+                    let Some(p) = b.pattern.as_mut() else {
+                        return self.no_matching("pigment", t);
+                    };
+                    self.pattern_modifier(k, t, p)?;
+                }
+                _ => {
+                    if self.starts_colour(t) && b.pattern.is_none() {
+                        self.warn(t.span, "Pigment type unspecified or not 1st item.");
+                    }
+                    return self.no_matching("pigment", t);
+                }
+            }
+        }
+    }
+
+    /// Wave, frequency and phase modifiers of a pattern.
+    fn pattern_modifier(&mut self, k: Keyword, t: Tok, p: &mut Pattern) -> PResult<()> {
+        use Keyword::*;
+        match k {
+            Frequency => p.frequency = self.parse_float()? as f32,
+            Phase => p.phase = self.parse_float()? as f32,
+            RampWave => p.wave = Wave::Ramp,
+            TriangleWave => p.wave = Wave::Triangle,
+            SineWave => p.wave = Wave::Sine,
+            ScallopWave => p.wave = Wave::Scallop,
+            CubicWave => p.wave = Wave::Cubic,
+            PolyWave => {
+                let next = self.peek()?;
+                let e = if self.starts_expression(next) { self.parse_float()? } else { 1.0 };
+                p.wave = Wave::Poly(e as f32);
+            }
+            _ => return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str()))),
+        }
+        Ok(())
+    }
+
+    /// Up to `max` list items of `checker`, `hexagon`, `brick` (colours or pigments).
+    fn pattern_list(&mut self, max: usize) -> PResult<Vec<Pigment>> {
+        let mut items = Vec::new();
+        while items.len() < max {
+            if !items.is_empty() {
+                self.opt_comma()?;
+            }
+            let t = self.next()?;
+            if t.is_kw(Keyword::Pigment) {
+                self.expect_open("pigment")?;
+                let base = self.defaults.pigment.clone();
+                items.push(self.parse_pigment_body(base)?);
+            } else if self.starts_colour(t) {
+                self.unget(t);
+                items.push(Pigment::Solid(self.parse_colour()?));
+            } else {
+                self.unget(t);
+                break;
+            }
+        }
+        Ok(items)
+    }
+
+    /// Whether `t` can start a colour.
+    pub(super) fn starts_colour(&self, t: Tok) -> bool {
+        match t.kind {
+            TokenKind::Keyword(k) if super::expr::is_colour_keyword(k) => true,
+            _ => self.starts_expression(t),
+        }
+    }
+
+    /// `color_map { … }` (the keyword read).
+    pub(super) fn parse_colour_map(&mut self) -> PResult<BlendMap<Rgbft>> {
+        self.expect_open("color_map")?;
+        let t = self.next()?;
+        if let TokenKind::Ident(sym) = t.kind {
+            return match self.scopes.lookup(sym).cloned() {
+                Some(Value::ColourMap(m)) => {
+                    self.expect(Punct::RBrace)?;
+                    Ok((*m).clone())
+                }
+                _ => self.no_matching("color_map", t),
+            };
+        }
+        self.unget(t);
+        let mut entries: Vec<(f32, Rgbft)> = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Punct(Punct::LBracket) => {
+                    let v = self.parse_float()? as f32;
+                    self.opt_comma()?;
+                    let next = self.peek()?;
+                    if self.starts_expression(next) && !matches!(next.kind, TokenKind::Ident(_)) {
+                        // Old form: [v1, v2 color c1 color c2].
+                        let v2 = self.parse_float()? as f32;
+                        let c1 = self.parse_colour()?;
+                        let c2 = self.parse_colour()?;
+                        entries.push((v, c1));
+                        entries.push((v2, c2));
+                    } else {
+                        entries.push((v, self.parse_colour()?));
+                    }
+                    self.expect(Punct::RBracket)?;
+                }
+                _ => return self.no_matching("color_map", t),
+            }
+        }
+        let at = self.peek()?.span;
+        if entries.is_empty() {
+            return self.err(at, "Must have at least one color in color map.");
+        }
+        entries.dedup();
+        if entries.len() > 256 {
+            return self.err(at, "Blend_Map too long.");
+        }
+        Ok(BlendMap { entries })
+    }
+
+    /// `finish { … }` after the `{`, starting from `base`.
+    pub(super) fn parse_finish_body(&mut self, base: Finish) -> PResult<Finish> {
+        use Keyword::*;
+        let mut f = base;
+        let t = self.next()?;
+        match t.kind {
+            TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
+                Some(Value::Finish(x)) => f = (**x).clone(),
+                _ => return self.no_matching("finish", t),
+            },
+            _ => self.unget(t),
+        }
+        let mut diffuse_albedo = false;
+        let mut phong_albedo = false;
+        let mut specular_albedo = false;
+        loop {
+            let t = self.next()?;
+            let Some(k) = t.keyword() else {
+                if t.is(Punct::RBrace) {
+                    break;
+                }
+                return self.no_matching("finish", t);
+            };
+            match k {
+                Ambient => f.ambient = self.parse_rgb()?,
+                Emission => f.emission = self.parse_rgb()?,
+                Diffuse => {
+                    diffuse_albedo = self.accept_kw(Albedo)?.is_some();
+                    f.diffuse = self.parse_float()? as f32;
+                    if self.accept(Punct::Comma)? {
+                        f.diffuse_back = self.parse_float()? as f32;
+                    }
+                }
+                Brilliance => f.brilliance = self.parse_float()? as f32,
+                Crand => f.crand = self.parse_float()? as f32,
+                Phong => {
+                    phong_albedo = self.accept_kw(Albedo)?.is_some();
+                    f.phong = self.parse_float()? as f32;
+                }
+                PhongSize => f.phong_size = self.parse_float()? as f32,
+                Specular => {
+                    specular_albedo = self.accept_kw(Albedo)?.is_some();
+                    f.specular = self.parse_float()? as f32;
+                }
+                Roughness => {
+                    let r = self.parse_float()?;
+                    if r == 0.0 {
+                        self.warn(t.span, "Zero roughness used.");
+                        f.roughness_exponent = 0.0;
+                    } else {
+                        f.roughness_exponent = (1.0 / r) as f32;
+                    }
+                }
+                Metallic => f.metallic = self.optional_amount()? as f32,
+                ConserveEnergy => f.conserve_energy = true,
+                Reflection => self.parse_reflection(&mut f)?,
+                ReflectionExponent => f.reflection_exponent = self.parse_float()? as f32,
+                Irid | Subsurface => {
+                    self.skip_unsupported_block(t, k.as_str())?;
+                }
+                Ior | Caustics | Refraction => {
+                    self.parse_float()?;
+                    self.warn(t.span, format!("'{}' belongs in interior{{}}; ignored in finish", k.as_str()));
+                }
+                _ => return self.no_matching("finish", t),
+            }
+        }
+        if diffuse_albedo {
+            f.diffuse *= (f.brilliance + 1.0) / 2.0;
+        }
+        if phong_albedo {
+            f.phong *= (f.phong_size + 1.0) / 2.0;
+        }
+        if specular_albedo && f.roughness_exponent > 0.0 {
+            let r = 1.0 / f.roughness_exponent;
+            f.specular *= (1.0 / r + 2.0) / (4.0 * (2.0 - 2f32.powf(-1.0 / (2.0 * r))));
+        }
+        Ok(f)
+    }
+
+    /// An optional amount after a flag keyword (`metallic [F]`): 1 when absent.
+    pub(super) fn optional_amount(&mut self) -> PResult<f64> {
+        let next = self.peek()?;
+        if self.starts_expression(next) {
+            self.parse_float()
+        } else {
+            Ok(1.0)
+        }
+    }
+
+    /// An optional boolean after a flag keyword: on when absent, else `> 0`.
+    pub(super) fn optional_bool(&mut self) -> PResult<bool> {
+        let next = self.peek()?;
+        if self.starts_expression(next) {
+            Ok(self.parse_float()? > 0.0)
+        } else {
+            Ok(true)
+        }
+    }
+
+    fn parse_reflection(&mut self, f: &mut Finish) -> PResult<()> {
+        use Keyword::*;
+        let t = self.next()?;
+        if !t.is(Punct::LBrace) {
+            self.unget(t);
+            let c = self.parse_rgb()?;
+            f.reflection_min = c;
+            f.reflection_max = c;
+            f.reflection_falloff = 1.0;
+            f.fresnel = false;
+            return Ok(());
+        }
+        let first = self.parse_rgb()?;
+        let mut second = None;
+        self.opt_comma()?;
+        let next = self.peek()?;
+        if self.starts_colour(next) {
+            second = Some(self.parse_rgb()?);
+        }
+        let mut fresnel = false;
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Keyword(Fresnel) => fresnel = self.optional_bool()?,
+                TokenKind::Keyword(Falloff) => f.reflection_falloff = self.parse_float()? as f32,
+                TokenKind::Keyword(Exponent) => f.reflection_exponent = self.parse_float()? as f32,
+                TokenKind::Keyword(Metallic) => f.reflection_metallic = self.optional_amount()? as f32,
+                _ => return self.no_matching("reflection", t),
+            }
+        }
+        match second {
+            Some(max) => {
+                f.reflection_min = first;
+                f.reflection_max = max;
+            }
+            None => {
+                f.reflection_max = first;
+                f.reflection_min = if fresnel { rovray_scene::Rgb::BLACK } else { first };
+            }
+        }
+        f.fresnel = fresnel;
+        Ok(())
+    }
+
+    /// `texture { … }` after the `{`.
+    pub(super) fn parse_texture_body(&mut self) -> PResult<Texture> {
+        use Keyword::*;
+        let mut tex = self.defaults.texture();
+        let t = self.next()?;
+        match t.kind {
+            TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
+                Some(Value::Texture(x)) => tex = (*x).clone(),
+                _ => self.unget(t),
+            },
+            TokenKind::Keyword(k) if is_pattern_keyword(k) => {
+                return Err(self.diag(Diagnostic::unsupported(t.span, "patterned textures (texture_map)")));
+            }
+            _ => self.unget(t),
+        }
+        loop {
+            let t = self.next()?;
+            let top = tex.layers.last_mut().expect("a texture has a layer");
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => return Ok(tex),
+                TokenKind::Keyword(Pigment) => {
+                    self.expect_open("pigment")?;
+                    let base = std::mem::take(&mut top.pigment);
+                    let p = self.parse_pigment_body(base)?;
+                    tex.layers.last_mut().expect("layer").pigment = p;
+                }
+                TokenKind::Keyword(Finish) => {
+                    self.expect_open("finish")?;
+                    let base = top.finish.clone();
+                    let f = self.parse_finish_body(base)?;
+                    tex.layers.last_mut().expect("layer").finish = f;
+                }
+                TokenKind::Keyword(Normal) => self.skip_unsupported_block(t, "normal")?,
+                TokenKind::Keyword(NoBumpScale) => {}
+                TokenKind::Keyword(k) if is_transform_keyword(k) => {
+                    let (_, tr) = self.parse_transform_statement(t)?;
+                    tex.transform(&tr);
+                }
+                TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
+                    Some(Value::Pigment(p)) => top.pigment = (*p).clone(),
+                    Some(Value::Finish(f)) => top.finish = (*f).clone(),
+                    _ => return self.no_matching("texture", t),
+                },
+                _ => return self.no_matching("texture", t),
+            }
+        }
+    }
+
+    /// One or more `texture { }` blocks (the first keyword read): a layered texture.
+    pub(super) fn parse_layered_textures(&mut self) -> PResult<Texture> {
+        self.expect_open("texture")?;
+        let mut tex = self.parse_texture_body()?;
+        // Peeking must not run a following directive before this value is bound.
+        while self.with_directives_blocked(|p| p.accept_kw(Keyword::Texture))?.is_some() {
+            self.expect_open("texture")?;
+            let upper = self.parse_texture_body()?;
+            tex.layers.extend(upper.layers);
+        }
+        Ok(tex)
+    }
+
+    /// `interior { … }` after the `{`.
+    pub(super) fn parse_interior_body(&mut self, base: Interior) -> PResult<Interior> {
+        use Keyword::*;
+        let mut i = base;
+        let t = self.next()?;
+        match t.kind {
+            TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
+                Some(Value::Interior(x)) => i = (**x).clone(),
+                _ => return self.no_matching("interior", t),
+            },
+            _ => self.unget(t),
+        }
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => return Ok(i),
+                TokenKind::Keyword(Ior) => i.ior = self.parse_float()? as f32,
+                TokenKind::Keyword(Caustics) => i.caustics = self.parse_float()? as f32,
+                TokenKind::Keyword(FadeDistance) => i.fade_distance = self.parse_float()? as f32,
+                TokenKind::Keyword(FadePower) => i.fade_power = self.parse_float()? as f32,
+                TokenKind::Keyword(FadeColor) => i.fade_colour = self.parse_rgb()?,
+                TokenKind::Keyword(Dispersion) => i.dispersion = self.parse_float()? as f32,
+                TokenKind::Keyword(DispersionSamples) => {
+                    i.dispersion_samples = (self.parse_float()? as i64).max(2) as u32
+                }
+                TokenKind::Keyword(Refraction) => i.old_refraction = self.parse_float()? as f32,
+                TokenKind::Keyword(Media) => self.skip_unsupported_block(t, "media")?,
+                _ => return self.no_matching("interior", t),
+            }
+        }
+    }
+
+    /// `#default { … }`.
+    pub(super) fn default_directive(&mut self) -> PResult<()> {
+        use Keyword::*;
+        self.expect_open("default")?;
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => return Ok(()),
+                TokenKind::Keyword(Texture) => {
+                    self.expect_open("texture")?;
+                    let tex = self.parse_texture_body()?;
+                    if tex.layers.len() != 1 {
+                        return self.err(t.span, "Default texture must be a plain, single-layer texture.");
+                    }
+                    let layer = tex.layers.into_iter().next().expect("one layer");
+                    self.defaults.pigment = layer.pigment;
+                    self.defaults.finish = layer.finish;
+                }
+                TokenKind::Keyword(Pigment) => {
+                    self.expect_open("pigment")?;
+                    let base = self.defaults.pigment.clone();
+                    self.defaults.pigment = self.parse_pigment_body(base)?;
+                }
+                TokenKind::Keyword(Finish) => {
+                    self.expect_open("finish")?;
+                    let base = self.defaults.finish.clone();
+                    self.defaults.finish = self.parse_finish_body(base)?;
+                }
+                TokenKind::Keyword(Normal) => self.skip_unsupported_block(t, "normal")?,
+                TokenKind::Keyword(Radiosity) => self.skip_unsupported_block(t, "radiosity")?,
+                TokenKind::Keyword(Camera) => self.skip_unsupported_block(t, "#default camera")?,
+                _ => return self.no_matching("default", t),
+            }
+        }
+    }
+}
+
+/// Keywords that name a pattern.
+pub(super) fn is_pattern_keyword(k: Keyword) -> bool {
+    use Keyword::*;
+    matches!(
+        k,
+        Agate | Aoi | Average | Boxed | Bozo | Brick | Bumps | Cells | Checker | Crackle
+            | Cubic | Cylindrical | DensityFile | Dents | Facets | Function | Gradient | Granite
+            | Hexagon | ImageMap | ImagePattern | Julia | Leopard | Magnet | Mandel | Marble
+            | Object | Onion | Pavement | PigmentPattern | Planar | Quilted | Radial | Ripples
+            | Slope | Spherical | Spiral1 | Spiral2 | Spotted | Square | Tiling | Triangular
+            | Waves | Wood | Wrinkles | UvMapping | BumpMap | Tiles | MaterialMap
+    )
+}
+
+/// Keywords that modify a pattern.
+fn is_pattern_modifier(k: Keyword) -> bool {
+    use Keyword::*;
+    matches!(
+        k,
+        Frequency | Phase | RampWave | TriangleWave | SineWave | ScallopWave | CubicWave
+            | PolyWave | Turbulence | Octaves | Omega | Lambda | Warp | NoiseGenerator
+            | PigmentMap | AgateTurb | BrickSize | Mortar | Form | Metric | Offset | Solid
+            | Control0 | Control1 | Exponent | Interior | Exterior | NoBumpScale
+    )
+}

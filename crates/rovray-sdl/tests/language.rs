@@ -1,0 +1,237 @@
+//! Language behaviour checked through `#debug` output, with the values
+//! POV-Ray 3.7 prints for the same statements (see the language reference).
+
+use rovray_sdl::{parse_text, Kind, ParseOptions};
+
+fn debug(src: &str) -> String {
+    let out = parse_text(src, "test.pov", ParseOptions::default());
+    if let Err(d) = &out.result {
+        panic!("parse failed: {}", d.render(&out.sources));
+    }
+    out.debug_output
+}
+
+fn error(src: &str) -> String {
+    let out = parse_text(src, "test.pov", ParseOptions::default());
+    match out.result {
+        Ok(_) => panic!("expected an error"),
+        Err(d) => d.message,
+    }
+}
+
+fn show(expr: &str) -> String {
+    debug(&format!("#version 3.7; #debug str({expr}, 0, 6)"))
+}
+
+#[test]
+fn precedence_and_associativity() {
+    assert_eq!(show("8/2/2"), "2.000000");
+    assert_eq!(show("10-2-3"), "5.000000");
+    assert_eq!(show("(2<3<1)"), "0.000000");
+    assert_eq!(show("(1|0&0)"), "0.000000");
+    assert_eq!(show("(0&0|1)"), "1.000000");
+    assert_eq!(show("(0?2:0?4:5)"), "5.000000");
+    assert_eq!(show("!1*0"), "0.000000");
+    assert_eq!(show("--3"), "3.000000");
+    assert_eq!(show("(1e-11 = 0)"), "1.000000");
+}
+
+#[test]
+fn vectors_promote() {
+    assert_eq!(debug("#declare V = <1,2> + 1; #debug vstr(2, V, \",\", 0, 0)"), "2,3");
+    assert_eq!(debug("#declare V = <1,2,3> + <1,2>; #debug vstr(3, V, \",\", 0, 0)"), "2,4,3");
+    assert_eq!(debug("#declare V = <1 -2 3>; #debug str(V.y, 0, 0)"), "3");
+    assert_eq!(show("<1,2,3>.y"), "2.000000");
+    assert_eq!(show("-<1,2,3>.x"), "-1.000000");
+}
+
+#[test]
+fn colour_identifiers_are_five_vectors_in_f32() {
+    assert_eq!(debug("#declare C = rgb <1,0,0>; #declare D = C + 1; #debug vstr(5, D, \",\", 0, 0)"), "2,1,1,1,1");
+    assert_eq!(debug("#declare C = rgb 0.1; #debug str(C.red, 0, 12)"), "0.100000001490");
+    assert_eq!(debug("#declare C = color 0.3; #debug str(C.transmit, 0, 1)"), "0.3");
+}
+
+#[test]
+fn builtin_functions() {
+    assert_eq!(show("div(-7,2)"), "-3.000000");
+    assert_eq!(show("mod(-7,3)"), "-1.000000");
+    assert_eq!(show("int(-2.5)"), "-2.000000");
+    assert_eq!(show("floor(-2.5)"), "-3.000000");
+    assert_eq!(show("select(-1, 2, 3)"), "2.000000");
+    assert_eq!(show("select(0, 2, 3, 4)"), "3.000000");
+    assert_eq!(show("bitwise_and(12,10)"), "8.000000");
+    assert_eq!(show("max(5)"), "5.000000");
+    assert_eq!(show("strlen(\"a\\nb\")"), "3.000000");
+    assert_eq!(show("strcmp(\"abc\",\"ab\")"), "99.000000");
+    assert_eq!(show("val(\" -1.5e1x\")"), "-15.000000");
+    assert_eq!(show("vlength(vcross(x, y))"), "1.000000");
+    assert_eq!(show("vrotate(x, <0,0,90>).y"), "1.000000");
+    assert_eq!(show("vaxis_rotate(x, z, 90).y"), "1.000000");
+}
+
+#[test]
+fn rand_matches_povray_sequence() {
+    assert_eq!(debug("#declare S = seed(0); #debug str(rand(S), 0, 12) #debug \" \" #debug str(rand(S), 0, 12)"),
+        "0.000002874294 0.466563684509");
+}
+
+#[test]
+fn strings() {
+    assert_eq!(debug("#debug concat(\"a\", str(3.14159, 8, 2), \"b\")"), "a    3.14b");
+    assert_eq!(debug("#debug str(3.14159, -8, 2)"), "00003.14");
+    assert_eq!(debug("#debug substr(\"hello\", 2, 3)"), "ell");
+    assert_eq!(debug("#debug strupr(\"abc\")"), "ABC");
+    assert_eq!(debug("#debug vstr(4, <1,2,3>, \",\", 3, 0)"), "  1,  2,  3,  0");
+    assert_eq!(debug("#debug chr(65)"), "A");
+    assert_eq!(debug("#if (\"abc\" < \"abd\") #debug \"yes\" #end"), "yes");
+}
+
+#[test]
+fn conditionals_and_loops() {
+    assert_eq!(debug("#declare I = 0; #while (I < 3) #debug str(I,0,0) #declare I = I + 1; #end"), "012");
+    assert_eq!(debug("#for (K, 0, 1, 0.1) #debug \"x\" #end"), "xxxxxxxxxxx");
+    assert_eq!(debug("#for (J, 1, 2, 0.5) #end #debug str(J, 0, 1)"), "2.5");
+    assert_eq!(debug("#if (0) a #elseif (1) #debug \"b\" #else c #end"), "b");
+    assert_eq!(debug("#ifdef (Nope) #debug \"x\" #else #debug \"y\" #end"), "y");
+    assert_eq!(debug("#declare A = 1; #ifndef (A) #debug \"x\" #end #ifdef (A) #debug \"z\" #end"), "z");
+    assert_eq!(debug("#declare I=0; #while (1) #declare I=I+1; #if (I = 3) #break #end #end #debug str(I,0,0)"), "3");
+}
+
+#[test]
+fn switch_falls_through() {
+    let src = "#switch (2) #case (1) #debug \"1\" #case (2) #debug \"2\" #case (3) #debug \"3\" #break #case (4) #debug \"4\" #end";
+    assert_eq!(debug(src), "23");
+    assert_eq!(debug("#switch (5) #range (1, 4) #debug \"a\" #else #debug \"b\" #end"), "b");
+    assert_eq!(debug("#switch (2.5) #range (1, 4) #debug \"a\" #break #else #debug \"b\" #end"), "a");
+}
+
+#[test]
+fn macros_expand_in_place_and_pass_identifiers_by_reference() {
+    assert_eq!(debug("#macro Twice(X) (X*2) #end #declare R = Twice(3) + 1; #debug str(R,0,0)"), "7");
+    assert_eq!(debug("#macro M() 1 + 2 #end #declare R = 10 - M(); #debug str(R,0,0)"), "11");
+    assert_eq!(debug("#macro Inc(A) #declare A = A + 1; #end #declare V = 1; Inc(V) #debug str(V,0,0)"), "2");
+    assert_eq!(debug("#macro Inc(A) #local A = A + 1; #end #declare V = 1; Inc(V) #debug str(V,0,0)"), "2");
+    assert_eq!(
+        debug("#macro Swap(P, Q) #local T = P; #declare P = Q; #declare Q = T; #end #declare A = 1; #declare B = 2; Swap(A, B) #debug concat(str(A,0,0), str(B,0,0))"),
+        "21"
+    );
+    assert_eq!(debug("#macro Ret3() #local V = <1,2,3>; V #end #declare W = Ret3(); #debug str(W.z,0,0)"), "3");
+    assert_eq!(debug("#macro Sel(N) #if (N > 0) 10 #else 20 #end #end #declare S = <Sel(1), Sel(0), 0>; #debug str(S.y,0,0)"), "20");
+}
+
+#[test]
+fn macros_recurse_with_dynamic_scoping() {
+    let src = "#macro F(N) #if (N > 0) #debug str(N,0,0) F(N - 1) #end #end F(3)";
+    assert_eq!(debug(src), "321");
+    let src = "#declare X1 = 10; #macro M3() #debug str(X1,0,0) #end #macro M2() #local X1 = 20; M3() #end M2()";
+    assert_eq!(debug(src), "20");
+}
+
+#[test]
+fn declare_writes_a_callers_local() {
+    let src = "#declare X1 = 10; #macro Inner() #declare X1 = 30; #end #macro Outer() #local X1 = 25; Inner() #debug str(X1,0,0) #end Outer() #debug str(X1,0,0)";
+    assert_eq!(debug(src), "3010");
+}
+
+#[test]
+fn arrays() {
+    assert_eq!(debug("#declare A = array[3] {1, 2, 3,}; #debug str(A[1] + A[2], 0, 0)"), "5");
+    assert_eq!(debug("#declare A = array[2][2] {{1,2},{3,4}}; #debug str(A[1][0], 0, 0)"), "3");
+    assert_eq!(debug("#declare A = array[4]; #declare A[2] = 7; #debug str(dimension_size(A, 1), 0, 0) #ifdef (A[1]) #debug \"x\" #end #ifdef (A[2]) #debug \"y\" #end"), "4y");
+    assert_eq!(debug("#macro Inc(A) #declare A = A + 1; #end #declare Arr = array[2] {1, 5}; Inc(Arr[1]) #debug str(Arr[1],0,0)"), "6");
+    assert_eq!(error("#declare A = array[2]; #declare B = A[0];"), "Attempt to access uninitialized array element.");
+    assert_eq!(error("#declare A = array[2]; #declare B = A[2];"), "Array subscript out of range");
+}
+
+#[test]
+fn directives_can_split_blocks() {
+    let src = "#declare A = 1; #if (A) union { #else merge { #end sphere { 0, 1 } sphere { x, 1 } } #debug \"ok\"";
+    assert_eq!(debug(src), "ok");
+    assert_eq!(debug("#declare V = <1, #if (0) 2 #else 3 #end, 0>; #debug str(V.y,0,0)"), "3");
+    assert_eq!(debug("#macro Part() 0, 3 #end sphere { Part() } #debug \"ok\""), "ok");
+}
+
+#[test]
+fn hash_before_non_directive_is_dropped() {
+    assert_eq!(debug("#sphere { 0, 1 } #debug \"ok\""), "ok");
+}
+
+#[test]
+fn semicolon_rule_depends_on_version() {
+    let msg = error("#version 3.7; #declare A = 1 #declare B = 2;");
+    assert!(msg.starts_with("All #declares of float, vector, and color require semi-colon"), "{msg}");
+    assert_eq!(debug("#version 3.1; #declare A = 1 #declare B = A + 1; #debug str(B,0,0)"), "2");
+    let msg = error("#version 3.7; #declare B = 1 < 2;");
+    assert!(msg.starts_with("All #declares"), "{msg}");
+}
+
+#[test]
+fn common_errors_use_povray_wording() {
+    assert_eq!(error("#declare X = 1 + Foo;"), "Expected 'numeric expression', undeclared identifier 'Foo' found instead");
+    assert_eq!(error("sphere { 0, 1 foo }"), "No matching } in 'sphere', undeclared identifier 'foo' found instead");
+    assert_eq!(error("sphere { 0, 1"), "No matching } in 'sphere', End of File found instead");
+    assert_eq!(error("}"), "Expected 'object or directive', } found instead");
+    assert_eq!(error("sphere 1"), "Missing { after 'sphere', float function 'float constant' found instead");
+    assert_eq!(error("#if (1) #end #end"), "Mis-matched '#end'.");
+    assert_eq!(error("#if (1)"), "End of file reached but #end expected.");
+    assert_eq!(error("#declare sphere = 1;"), "Expected 'undeclared identifier', sphere found instead");
+    assert_eq!(error("#error \"stop\""), "Parse halted by #error directive: stop");
+    assert_eq!(error("#macro M(A) #end M()"), "Expected 1 parameters but only 0 found.");
+    assert_eq!(error("#if 1 #end"), "Expected '(', float function 'float constant' found instead");
+    assert_eq!(error("#declare X = \"a\\q\";"), "Illegal escape sequence in string.");
+}
+
+#[test]
+fn runaway_recursion_is_an_error_not_a_crash() {
+    let msg = error("#macro R() R() #end R()");
+    assert!(msg.contains("Too many nested macro calls"), "{msg}");
+}
+
+#[test]
+fn unsupported_features_are_named_not_syntax_errors() {
+    let out = parse_text("torus { 1, 0.25 } sphere { 0, 1 }", "t.pov", ParseOptions::default());
+    let scene = out.result.expect("valid scene");
+    assert_eq!(scene.objects.len(), 1);
+    assert_eq!(out.unsupported.len(), 1);
+    assert_eq!(out.unsupported[0].kind, Kind::Unsupported);
+    assert_eq!(out.unsupported[0].message, "torus is not supported yet");
+}
+
+#[test]
+fn unsupported_declarations_only_count_when_used() {
+    let out = parse_text("#declare N = normal { bumps 0.5 } sphere { 0, 1 }", "t.pov", ParseOptions::default());
+    assert!(out.result.is_ok());
+    assert!(out.unsupported.is_empty());
+    let out = parse_text("#declare N = normal { bumps 0.5 } #declare M = N; sphere { 0, 1 }", "t.pov", ParseOptions::default());
+    assert!(out.result.is_ok());
+    assert!(out.unsupported.is_empty());
+    let out = parse_text("#declare N = torus { 1, 0.2 } object { N }", "t.pov", ParseOptions::default());
+    assert!(out.result.is_ok());
+    assert_eq!(out.unsupported.len(), 1);
+}
+
+#[test]
+fn diagnostics_show_location_line_and_caret() {
+    let out = parse_text("sphere {\n  0, 1 foo\n}\n", "scene.pov", ParseOptions::default());
+    let d = out.result.err().expect("error");
+    let text = d.render(&out.sources);
+    assert!(text.starts_with("scene.pov:2:8: error: No matching } in 'sphere'"), "{text}");
+    assert!(text.contains("0, 1 foo"), "{text}");
+    assert!(text.contains("^^^"), "{text}");
+}
+
+#[test]
+fn errors_in_macros_show_the_call_chain() {
+    let out = parse_text("#macro M()\n  sphere { 0, Bad }\n#end\nM()\n", "scene.pov", ParseOptions::default());
+    let d = out.result.err().expect("error");
+    let text = d.render(&out.sources);
+    assert!(text.contains("in macro `M` called at scene.pov:4:1"), "{text}");
+}
+
+
+#[test]
+fn a_declaration_is_bound_before_the_next_directive_runs() {
+    let src = "#declare T = texture { pigment { rgb 1 } }\n#declare U = texture { T }\n#declare O = sphere { 0, 1 }\n#declare P = object { O }\n#debug \"ok\"";
+    assert_eq!(debug(src), "ok");
+}

@@ -1,1 +1,43 @@
-fn main(){}
+//! `rovray`: renders POV-Ray scenes with POV-Ray's own command line
+//! (`rovray +Iscene.pov +Oout.png +W320 +H240`), and `rovray check` parses
+//! scenes without rendering them.
+
+mod options;
+mod render_cmd;
+
+use std::process::ExitCode;
+
+/// Exit status for a valid scene that uses features rovray cannot render yet.
+pub const EXIT_UNSUPPORTED: u8 = 3;
+
+const HELP: &str = "\
+rovray: renders POV-Ray 3.7 scenes.
+
+usage:
+  rovray [POV-Ray options] [scene.pov] [file.ini]
+      e.g. rovray +Iscene.pov +Oscene.png +W640 +H480 +A0.3
+      Options are POV-Ray's: +I +O +W +H +A[0.n] -A +AM +R +J +UA +F[N|N16|P|E]
+      +L<path> +K +MV, INI files and Key=Value settings (Width=, Library_Path=, ...).
+  rovray check FILE...
+      Parse and evaluate without rendering. Exit 0: rovray renders everything
+      the scene uses; 3: valid, but uses features rovray does not render yet
+      (listed); 1: the scene has an error.
+
+exit status: 0 success, 1 error, 3 unsupported feature.
+";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        None | Some("--help") | Some("-h") => {
+            print!("{HELP}");
+            ExitCode::SUCCESS
+        }
+        Some("--version") => {
+            println!("rovray {}", env!("CARGO_PKG_VERSION"));
+            ExitCode::SUCCESS
+        }
+        Some("check") => render_cmd::check(&args[1..]),
+        _ => render_cmd::render(&args),
+    }
+}

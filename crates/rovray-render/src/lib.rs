@@ -1,1 +1,119 @@
+//! rovray's ray-tracing core: renders a scene IR into a float image, in
+//! independent 32×32 blocks on rayon's thread pool (so the result does not
+//! depend on the number of threads), and writes it as PNG, PPM or OpenEXR.
 
+mod camera;
+mod interior;
+mod intersect;
+pub mod output;
+mod pigment;
+mod prepare;
+mod ray;
+mod shapes;
+mod trace;
+
+pub use output::{Curve, Encoding, Format};
+pub use trace::RayStats;
+
+use camera::CameraRays;
+use prepare::PreparedScene;
+use rayon::prelude::*;
+use rovray_scene::{Rgb, Scene};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use trace::{TraceColour, Tracer};
+
+/// POV-Ray's render block size.
+pub const BLOCK: u32 = 32;
+
+/// One pixel of the float image: premultiplied colour and transmittance.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Pixel {
+    /// Colour in the scene's working space, unclipped.
+    pub rgb: Rgb,
+    /// 1 − alpha.
+    pub t: f32,
+}
+
+/// A rendered image, rows top to bottom.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `width × height` pixels.
+    pub pixels: Vec<Pixel>,
+}
+
+/// Settings of one render.
+#[derive(Clone, Debug)]
+pub struct RenderOptions {
+    /// Image width.
+    pub width: u32,
+    /// Image height.
+    pub height: u32,
+    /// Keep background transparency (`+UA`).
+    pub alpha: bool,
+}
+
+/// The outcome of a render.
+pub struct Rendered {
+    /// The image.
+    pub image: Image,
+    /// Rays traced.
+    pub stats: RayStats,
+}
+
+impl From<TraceColour> for Pixel {
+    fn from(c: TraceColour) -> Self {
+        Pixel { rgb: c.rgb, t: c.t }
+    }
+}
+
+/// Renders `scene`; `progress(done, total)` is called as blocks finish.
+pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usize) + Sync)) -> Rendered {
+    let prepared = PreparedScene::new(scene);
+    let (w, h) = (opts.width, opts.height);
+    let bx = w.div_ceil(BLOCK);
+    let by = h.div_ceil(BLOCK);
+    let total = (bx * by) as usize;
+    let done = AtomicUsize::new(0);
+    let cam = CameraRays::new(&scene.camera, w, h);
+    let blocks: Vec<(u32, u32)> = (0..by).flat_map(|j| (0..bx).map(move |i| (i, j))).collect();
+    let results: Vec<(Vec<Pixel>, RayStats)> = blocks
+        .par_iter()
+        .map(|&(i, j)| {
+            let mut tracer = Tracer::new(&prepared, scene, opts.alpha);
+            let x0 = i * BLOCK;
+            let y0 = j * BLOCK;
+            let x1 = (x0 + BLOCK).min(w);
+            let y1 = (y0 + BLOCK).min(h);
+            let origin_stack = cam.single_origin().then(|| tracer.containing_interiors(scene.camera.location));
+            let mut px = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+            for y in y0..y1 {
+                for x in x0..x1 {
+                    let ray = cam.ray(x as f64, y as f64);
+                    let stack = origin_stack.unwrap_or_else(|| tracer.containing_interiors(ray.origin));
+                    px.push(tracer.trace_camera_ray(&ray, &stack).into());
+                }
+            }
+            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+            progress(n, total);
+            (px, tracer.stats)
+        })
+        .collect();
+    let mut image = Image { width: w, height: h, pixels: vec![Pixel::default(); (w * h) as usize] };
+    let mut stats = RayStats::default();
+    for (&(i, j), (px, s)) in blocks.iter().zip(&results) {
+        stats.add(s);
+        let x0 = i * BLOCK;
+        let y0 = j * BLOCK;
+        let bw = (x0 + BLOCK).min(w) - x0;
+        for (k, p) in px.iter().enumerate() {
+            let x = x0 + k as u32 % bw;
+            let y = y0 + k as u32 / bw;
+            image.pixels[(y * w + x) as usize] = *p;
+        }
+    }
+    Rendered { image, stats }
+}

@@ -68,6 +68,9 @@ fn lower(
                 return None;
             }
             o.shape = Shape::Csg(csg);
+            if o.interior.is_none() {
+                o.interior = Some(default_interior.clone());
+            }
             Some(o)
         }
         _ => {

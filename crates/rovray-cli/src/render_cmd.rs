@@ -1,0 +1,202 @@
+//! The render and check commands: options → parse → report → render →
+//! atomic write → statistics.
+
+use crate::options::{Options, Output};
+use crate::EXIT_UNSUPPORTED;
+use indicatif::{ProgressBar, ProgressStyle};
+use rovray_render::{Encoding, Format, RenderOptions};
+use rovray_sdl::{Kind, ParseOptions, ParseOutcome};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+/// POV-Ray's include folder on Debian.
+const SYSTEM_INCLUDE: &str = "/usr/share/povray-3.7/include";
+
+fn parse_options(o: &Options, input: &Path) -> ParseOptions {
+    let mut library_paths = Vec::new();
+    if let Some(dir) = input.parent() {
+        library_paths.push(if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir.to_path_buf() });
+    }
+    library_paths.extend(o.library_paths.iter().cloned());
+    let sys = PathBuf::from(SYSTEM_INCLUDE);
+    if sys.is_dir() && !library_paths.contains(&sys) {
+        library_paths.push(sys);
+    }
+    let frame = o.frames.0 as f64;
+    ParseOptions {
+        library_paths,
+        working_dir: PathBuf::from("."),
+        width: o.width,
+        height: o.height,
+        clock: o.clock.unwrap_or(0.0),
+        clock_on: o.clock.is_some(),
+        frames: (if o.frames.1 > o.frames.0 { frame } else { 0.0 }, 0.0, 0.0),
+        clocks: (0.0, 0.0, 0.0),
+        declares: o.declares.clone(),
+        version: o.version.map(|v| (v * 100.0 + 0.5) as u32),
+        limits: Default::default(),
+    }
+}
+
+/// Prints warnings and unsupported features; returns whether the scene can be rendered.
+fn report(out: &ParseOutcome, show_warnings: bool) -> Result<(), ExitCode> {
+    if show_warnings {
+        for w in &out.warnings {
+            eprint!("{}", w.render(&out.sources));
+        }
+    }
+    match &out.result {
+        Err(d) => {
+            eprint!("{}", d.render(&out.sources));
+            Err(ExitCode::from(if d.kind == Kind::Unsupported { EXIT_UNSUPPORTED } else { 1 }))
+        }
+        Ok(_) if !out.unsupported.is_empty() => {
+            for d in &out.unsupported {
+                eprint!("{}", d.render(&out.sources));
+            }
+            eprintln!(
+                "rovray: the scene uses {} feature(s) rovray does not render yet; no image written",
+                out.unsupported.len()
+            );
+            Err(ExitCode::from(EXIT_UNSUPPORTED))
+        }
+        Ok(_) => Ok(()),
+    }
+}
+
+fn extension(f: Format) -> &'static str {
+    match f {
+        Format::Png => "png",
+        Format::Ppm => "ppm",
+        Format::Exr => "exr",
+    }
+}
+
+/// `rovray [POV-Ray options]`.
+pub fn render(args: &[String]) -> ExitCode {
+    let o = match Options::from_args(args, true) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("rovray: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let Some(input) = o.input.clone() else {
+        eprintln!("rovray: no scene file given (use +Iscene.pov)");
+        return ExitCode::from(1);
+    };
+    if o.width == 0 || o.height == 0 || o.width > 65_535 || o.height > 65_535 {
+        eprintln!("rovray: image size {}x{} is out of range", o.width, o.height);
+        return ExitCode::from(1);
+    }
+    if let Some(n) = o.threads {
+        let _ = rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global();
+    }
+    let t0 = Instant::now();
+    let out = rovray_sdl::parse_file(&input, parse_options(&o, &input));
+    let parse_time = t0.elapsed();
+    if let Err(code) = report(&out, o.verbose) {
+        return code;
+    }
+    let scene = out.result.expect("checked above");
+
+    let t1 = Instant::now();
+    let bar = ProgressBar::new(1);
+    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} blocks {elapsed}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    let progress = |done: usize, total: usize| {
+        bar.set_length(total as u64);
+        bar.set_position(done as u64);
+    };
+    let opts = RenderOptions { width: o.width, height: o.height, alpha: o.alpha };
+    let rendered = rovray_render::render(&scene, &opts, &progress);
+    bar.finish_and_clear();
+    let render_time = t1.elapsed();
+
+    if o.output_to_file {
+        let enc = Encoding::for_scene(scene.settings.assumed_gamma, scene.version, o.file_gamma);
+        let result = match &o.output {
+            Output::Stdout => write_stdout(&rendered.image, o.format, &enc, o.alpha, o.bits),
+            Output::File(p) => write_atomic(&rendered.image, &with_extension(p, o.format), o.format, &enc, o.alpha, o.bits),
+            Output::Default => {
+                let stem = input.file_stem().unwrap_or_default();
+                let p = PathBuf::from(stem).with_extension(extension(o.format));
+                write_atomic(&rendered.image, &p, o.format, &enc, o.alpha, o.bits)
+            }
+        };
+        if let Err(e) = result {
+            eprintln!("rovray: {e}");
+            return ExitCode::from(1);
+        }
+    }
+    if o.verbose {
+        let rays = rendered.stats.total();
+        let secs = render_time.as_secs_f64().max(1e-9);
+        eprintln!(
+            "rovray: parse {:.3} s, render {:.3} s, {} rays ({:.2} M rays/s), {}x{}",
+            parse_time.as_secs_f64(),
+            secs,
+            rays,
+            rays as f64 / secs / 1e6,
+            o.width,
+            o.height
+        );
+    }
+    ExitCode::SUCCESS
+}
+
+/// POV-Ray appends the format's extension when the name has none.
+fn with_extension(p: &Path, f: Format) -> PathBuf {
+    if p.extension().is_some() {
+        p.to_path_buf()
+    } else {
+        p.with_extension(extension(f))
+    }
+}
+
+/// Writes to a temporary file beside the target, then renames it, so an
+/// interrupted or failed write never leaves a partial image.
+fn write_atomic(img: &rovray_render::Image, path: &Path, f: Format, enc: &Encoding, alpha: bool, bits: u32) -> Result<(), String> {
+    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().ok_or("output path has no file name")?.to_string_lossy();
+    let tmp = dir.join(format!(".{name}.rovray-{}.tmp", std::process::id()));
+    let result = rovray_render::output::write(img, &tmp, f, enc, alpha, bits)
+        .and_then(|_| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+fn write_stdout(img: &rovray_render::Image, f: Format, enc: &Encoding, alpha: bool, bits: u32) -> Result<(), String> {
+    let tmp = std::env::temp_dir().join(format!("rovray-stdout-{}.{}", std::process::id(), extension(f)));
+    rovray_render::output::write(img, &tmp, f, enc, alpha, bits)?;
+    let bytes = std::fs::read(&tmp).map_err(|e| e.to_string());
+    let _ = std::fs::remove_file(&tmp);
+    std::io::stdout().write_all(&bytes?).map_err(|e| e.to_string())
+}
+
+/// `rovray check FILE...`.
+pub fn check(files: &[String]) -> ExitCode {
+    if files.is_empty() {
+        eprintln!("rovray check: no scene files given");
+        return ExitCode::from(1);
+    }
+    let mut worst = 0u8;
+    for f in files {
+        let path = PathBuf::from(f);
+        let opts = parse_options(&Options::default(), &path);
+        let out = rovray_sdl::parse_file(&path, opts);
+        let code = match report(&out, false) {
+            Ok(()) => 0,
+            Err(_) if out.result.is_ok() => EXIT_UNSUPPORTED,
+            Err(_) => 1,
+        };
+        if code == 0 {
+            eprintln!("{f}: ok");
+        }
+        worst = worst.max(if code == 1 { 10 } else { code });
+    }
+    ExitCode::from(if worst == 10 { 1 } else { worst })
+}

@@ -1,0 +1,311 @@
+//! Ray–primitive intersection, normals and inside tests for the analytic
+//! primitives, with POV-Ray's tolerances.
+
+use crate::ray::Ray;
+use glam::DVec3;
+use rovray_scene::Transform;
+
+/// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).
+pub const DEPTH_TOLERANCE: f64 = 1e-6;
+/// Intersections farther than this are ignored.
+pub const MAX_DISTANCE: f64 = 1e7;
+/// "Infinite" slab extent of the box test.
+const BOUND_HUGE: f64 = 2e10;
+/// Generic "nearly zero".
+const EPSILON: f64 = 1e-10;
+
+/// A primitive's geometry in its own space.
+#[derive(Clone, Debug)]
+pub enum Primitive {
+    /// Sphere.
+    Sphere {
+        /// Centre.
+        centre: DVec3,
+        /// Radius.
+        radius: f64,
+    },
+    /// Axis-aligned box.
+    Box {
+        /// Smallest corner.
+        min: DVec3,
+        /// Largest corner.
+        max: DVec3,
+    },
+    /// Plane `normal·p = distance` (normal unit).
+    Plane {
+        /// Unit normal.
+        normal: DVec3,
+        /// Distance along the normal.
+        distance: f64,
+    },
+}
+
+/// One intersection of a ray with a primitive, in world space.
+#[derive(Clone, Copy, Debug)]
+pub struct PrimHit {
+    /// Distance along the world ray.
+    pub t: f64,
+    /// Outward unit normal in world space.
+    pub normal: DVec3,
+}
+
+/// Side indices of the box test.
+#[derive(Clone, Copy)]
+enum Side {
+    MinX,
+    MaxX,
+    MinY,
+    MaxY,
+    MinZ,
+    MaxZ,
+}
+
+impl Side {
+    fn normal(self) -> DVec3 {
+        match self {
+            Side::MinX => -DVec3::X,
+            Side::MaxX => DVec3::X,
+            Side::MinY => -DVec3::Y,
+            Side::MaxY => DVec3::Y,
+            Side::MinZ => -DVec3::Z,
+            Side::MaxZ => DVec3::Z,
+        }
+    }
+}
+
+impl Primitive {
+    /// Pushes every intersection with `ray` (world space) onto `out`.
+    pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
+        match *self {
+            Primitive::Sphere { centre, radius } => sphere_hits(ray, transform, centre, radius, out),
+            Primitive::Box { min, max } => box_hits(ray, transform, min, max, out),
+            Primitive::Plane { normal, distance } => {
+                let (o, d) = local_ray(ray, transform);
+                let nd = normal.dot(d);
+                if nd.abs() < EPSILON {
+                    return;
+                }
+                let t = -(normal.dot(o) - distance) / nd;
+                if (DEPTH_TOLERANCE..=MAX_DISTANCE).contains(&t) {
+                    out.push(PrimHit { t, normal: world_normal(normal, transform) });
+                }
+            }
+        }
+    }
+
+    /// Whether a world point is inside (before `inverse`).
+    pub fn inside(&self, p: DVec3, transform: Option<&Transform>) -> bool {
+        let p = match transform {
+            Some(t) => t.inverse_point(p),
+            None => p,
+        };
+        match *self {
+            Primitive::Sphere { centre, radius } => (p - centre).length_squared() < radius * radius,
+            Primitive::Box { min, max } => p.cmpge(min).all() && p.cmple(max).all(),
+            Primitive::Plane { normal, distance } => normal.dot(p) - distance < EPSILON,
+        }
+    }
+
+    /// World-space bounding box, if the primitive is bounded.
+    pub fn bounds(&self, transform: Option<&Transform>) -> Option<(DVec3, DVec3)> {
+        let (lo, hi) = match *self {
+            Primitive::Sphere { centre, radius } => (centre - radius.abs(), centre + radius.abs()),
+            Primitive::Box { min, max } => (min, max),
+            Primitive::Plane { .. } => return None,
+        };
+        Some(match transform {
+            None => (lo, hi),
+            Some(t) => transform_box(lo, hi, t),
+        })
+    }
+}
+
+/// The world box around a transformed local box.
+pub fn transform_box(lo: DVec3, hi: DVec3, t: &Transform) -> (DVec3, DVec3) {
+    let mut a = DVec3::splat(f64::INFINITY);
+    let mut b = DVec3::splat(f64::NEG_INFINITY);
+    for i in 0..8 {
+        let c = DVec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        );
+        let w = t.point(c);
+        a = a.min(w);
+        b = b.max(w);
+    }
+    (a, b)
+}
+
+fn local_ray(ray: &Ray, transform: Option<&Transform>) -> (DVec3, DVec3) {
+    match transform {
+        Some(t) => (t.inverse_point(ray.origin), t.inverse_direction(ray.direction)),
+        None => (ray.origin, ray.direction),
+    }
+}
+
+fn world_normal(n: DVec3, transform: Option<&Transform>) -> DVec3 {
+    match transform {
+        Some(t) => t.normal(n).normalize(),
+        None => n,
+    }
+}
+
+fn sphere_hits(ray: &Ray, transform: Option<&Transform>, centre: DVec3, radius: f64, out: &mut Vec<PrimHit>) {
+    // Transformed spheres are intersected with a unit-length local ray; the
+    // local distances are divided by the direction's length.
+    let (o, mut d) = local_ray(ray, transform);
+    let len = if transform.is_some() {
+        let l = d.length();
+        d /= l;
+        l
+    } else {
+        1.0
+    };
+    let oc = centre - o;
+    let l2 = oc.length_squared();
+    let tca = oc.dot(d);
+    let r2 = radius * radius;
+    if l2 >= r2 && tca < EPSILON {
+        return;
+    }
+    let t2hc = r2 - l2 + tca * tca;
+    if t2hc <= EPSILON {
+        return;
+    }
+    let h = t2hc.sqrt();
+    for local_t in [tca - h, tca + h] {
+        let t = local_t / len;
+        if t > DEPTH_TOLERANCE && t < MAX_DISTANCE {
+            let lp = o + d * local_t;
+            let n = (lp - centre) / radius;
+            out.push(PrimHit { t, normal: world_normal(n, transform) });
+        }
+    }
+}
+
+fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out: &mut Vec<PrimHit>) {
+    let (p, d) = local_ray(ray, transform);
+    let mut tmin = 0.0f64;
+    let mut tmax = BOUND_HUGE;
+    let mut smin = Side::MinX;
+    let mut smax = Side::MinX;
+    let tol = DEPTH_TOLERANCE;
+    // X slab.
+    if d.x < -EPSILON || d.x > EPSILON {
+        let (near, far, snear, sfar) = if d.x < 0.0 {
+            (c2.x, c1.x, Side::MaxX, Side::MinX)
+        } else {
+            (c1.x, c2.x, Side::MinX, Side::MaxX)
+        };
+        let t = (far - p.x) / d.x;
+        if t < tmin {
+            return;
+        }
+        if t <= tmax {
+            smax = sfar;
+            tmax = t;
+        }
+        let t = (near - p.x) / d.x;
+        if t >= tmin {
+            if t > tmax {
+                return;
+            }
+            smin = snear;
+            tmin = t;
+        }
+    } else if p.x < c1.x || p.x > c2.x {
+        return;
+    }
+    // Y and Z slabs: nearly equal distances keep the side the ray meets more head-on.
+    for axis in 1..3 {
+        let (dp, pp, lo, hi) = (d[axis], p[axis], c1[axis], c2[axis]);
+        let dominant = if axis == 1 { d.x.abs() } else { d.x.abs().max(d.y.abs()) };
+        let (s_lo, s_hi) = if axis == 1 { (Side::MinY, Side::MaxY) } else { (Side::MinZ, Side::MaxZ) };
+        if dp < -EPSILON || dp > EPSILON {
+            let (near, far, snear, sfar) = if dp < 0.0 { (hi, lo, s_hi, s_lo) } else { (lo, hi, s_lo, s_hi) };
+            let t = (far - pp) / dp;
+            if t < tmin {
+                return;
+            }
+            if t <= tmax - tol {
+                smax = sfar;
+                tmax = t;
+            } else if t <= tmax + tol && dp.abs() > dominant {
+                smax = sfar;
+            }
+            let t = (near - pp) / dp;
+            if t >= tmin + tol {
+                if t > tmax {
+                    return;
+                }
+                smin = snear;
+                tmin = t;
+            } else if t >= tmin - tol && dp.abs() > dominant {
+                smin = snear;
+            }
+        } else if pp < lo || pp > hi {
+            return;
+        }
+    }
+    if tmax < tol {
+        return;
+    }
+    if tmin > tol {
+        out.push(PrimHit { t: tmin, normal: world_normal(smin.normal(), transform) });
+    }
+    out.push(PrimHit { t: tmax, normal: world_normal(smax.normal(), transform) });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn hits(p: &Primitive, ray: Ray, t: Option<&Transform>) -> Vec<f64> {
+        let mut out = Vec::new();
+        p.intersect(&ray, t, &mut out);
+        out.iter().map(|h| h.t).collect()
+    }
+
+    #[test]
+    fn sphere_roots_and_inside() {
+        let s = Primitive::Sphere { centre: DVec3::ZERO, radius: 1.0 };
+        let r = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
+        assert_eq!(hits(&s, r, None), vec![4.0, 6.0]);
+        let inside = Ray::new(DVec3::ZERO, DVec3::Z);
+        assert_eq!(hits(&s, inside, None), vec![1.0]);
+        assert!(s.inside(DVec3::ZERO, None));
+        assert!(!s.inside(DVec3::X, None), "the surface is not inside");
+    }
+
+    #[test]
+    fn transformed_sphere_distances_are_world_distances() {
+        let s = Primitive::Sphere { centre: DVec3::ZERO, radius: 1.0 };
+        let t = Transform::scaling(DVec3::new(2.0, 1.0, 1.0));
+        let r = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
+        let h = hits(&s, r, Some(&t));
+        assert!((h[0] - 3.0).abs() < 1e-12 && (h[1] - 7.0).abs() < 1e-12, "{h:?}");
+    }
+
+    #[test]
+    fn box_entry_and_exit() {
+        let b = Primitive::Box { min: DVec3::splat(-1.0), max: DVec3::splat(1.0) };
+        let r = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
+        assert_eq!(hits(&b, r, None), vec![4.0, 6.0]);
+        let mut out = Vec::new();
+        b.intersect(&r, None, &mut out);
+        assert_eq!(out[0].normal, -DVec3::Z);
+        assert_eq!(out[1].normal, DVec3::Z);
+        assert!(b.inside(DVec3::new(1.0, 0.0, 0.0), None), "box boundary is inside");
+    }
+
+    #[test]
+    fn plane_distance_is_not_divided_by_normal_length() {
+        let n = DVec3::new(0.0, 2.0, -2.0).normalize();
+        let p = Primitive::Plane { normal: n, distance: 1.0 };
+        let r = Ray::new(DVec3::ZERO, -DVec3::Z);
+        let h = hits(&p, r, None);
+        assert!((h[0] - 2f64.sqrt()).abs() < 1e-12);
+        assert!(p.inside(DVec3::ZERO, None));
+    }
+}

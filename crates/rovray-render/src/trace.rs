@@ -1,0 +1,482 @@
+//! Whitted recursion as POV-Ray 3.7 does it: closest hit, layered texture
+//! shading top layer first, light sources with shadow rays, transmission and
+//! refraction with an interior stack, reflection, trace-level and ADC
+//! limits. Colours are `f32` throughout, like POV-Ray's.
+
+use crate::interior::InteriorStack;
+use crate::intersect::{closest_hit, inside, Hit, Scratch};
+use crate::pigment;
+use crate::prepare::PreparedScene;
+use crate::ray::{Ray, RayKind};
+use glam::DVec3;
+use rovray_scene::{Behaviour, Finish, LightSource, Rgb, Rgbft, Scene};
+
+/// Hits closer than this along a ray are ignored (self-intersection guard).
+pub const MIN_ISECT_DEPTH: f64 = 1e-4;
+/// Shadow-ray tolerances.
+const SHADOW_TOLERANCE: f64 = 1e-3;
+
+/// A traced colour: premultiplied RGB and the remaining transmittance.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TraceColour {
+    /// Colour.
+    pub rgb: Rgb,
+    /// How much of what lies behind shows through (1 − alpha).
+    pub t: f32,
+}
+
+/// Ray counts for the statistics line.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RayStats {
+    /// Camera rays.
+    pub camera: u64,
+    /// Shadow rays.
+    pub shadow: u64,
+    /// Reflected rays.
+    pub reflected: u64,
+    /// Refracted and transmitted rays.
+    pub transmitted: u64,
+}
+
+impl RayStats {
+    /// Sum of two counts.
+    pub fn add(&mut self, o: &RayStats) {
+        self.camera += o.camera;
+        self.shadow += o.shadow;
+        self.reflected += o.reflected;
+        self.transmitted += o.transmitted;
+    }
+
+    /// All rays.
+    pub fn total(&self) -> u64 {
+        self.camera + self.shadow + self.reflected + self.transmitted
+    }
+}
+
+/// A recorded reflection of one texture layer, traced after transmission.
+#[derive(Clone, Copy)]
+struct PendingReflection {
+    weight: f32,
+    normal: DVec3,
+    amount: Rgb,
+    exponent: f32,
+}
+
+const MAX_LAYERS: usize = 16;
+
+/// Per-thread tracing state.
+pub struct Tracer<'a> {
+    prepared: &'a PreparedScene,
+    scene: &'a Scene,
+    scratch: Scratch,
+    /// Rays traced so far.
+    pub stats: RayStats,
+    modern_opacity: bool,
+    sky: TraceColour,
+}
+
+/// 1 − f − t (3.7) or the legacy formula.
+fn opacity(c: Rgbft, modern: bool) -> f32 {
+    if modern {
+        1.0 - c.f - c.t
+    } else {
+        1.0 - (c.f * c.r.max(c.g).max(c.b) + c.t)
+    }
+}
+
+/// POV-Ray's metallic highlight attenuation at normalised angle `x`.
+fn metallic_fresnel(x: f64) -> f32 {
+    let f = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    f.clamp(0.0, 1.0) as f32
+}
+
+fn metallic_tint(c: Rgb, amount: f32, pigment: Rgb, cos: f64) -> Rgb {
+    if amount == 0.0 {
+        return c;
+    }
+    let x = cos.clamp(-1.0, 1.0).acos() / std::f64::consts::FRAC_PI_2;
+    let k = amount * (1.0 - metallic_fresnel(x));
+    c * (Rgb::WHITE + (pigment - Rgb::WHITE) * k)
+}
+
+impl<'a> Tracer<'a> {
+    /// A tracer for one thread; `alpha` keeps the background's transmit.
+    pub fn new(prepared: &'a PreparedScene, scene: &'a Scene, alpha: bool) -> Self {
+        let modern_opacity = scene.version.has(Behaviour::ModernOpacity);
+        let bg = scene.background;
+        let sky = if scene.version.has(Behaviour::ModernSky) {
+            if alpha {
+                let fil = bg.transmittance();
+                TraceColour { rgb: bg.rgb() * (1.0 - bg.f - bg.t), t: fil.grey().abs().min(1.0) }
+            } else {
+                TraceColour { rgb: bg.rgb() * (1.0 - bg.t), t: 0.0 }
+            }
+        } else if alpha {
+            TraceColour { rgb: Rgb::BLACK, t: 1.0 }
+        } else {
+            TraceColour { rgb: bg.rgb(), t: 0.0 }
+        };
+        Tracer {
+            prepared,
+            scene,
+            scratch: Scratch::default(),
+            stats: RayStats::default(),
+            modern_opacity,
+            sky,
+        }
+    }
+
+    /// The interiors containing `p` (a camera ray's starting stack).
+    pub fn containing_interiors(&self, p: DVec3) -> InteriorStack {
+        let mut s = InteriorStack::default();
+        for root in &self.prepared.roots {
+            if let Some((lo, hi)) = root.bounds {
+                if p.cmplt(lo).any() || p.cmpgt(hi).any() {
+                    continue;
+                }
+            }
+            if inside(&root.node, p) {
+                s.push(root.interior);
+            }
+        }
+        s
+    }
+
+    /// Traces a camera ray.
+    pub fn trace_camera_ray(&mut self, ray: &Ray, stack: &InteriorStack) -> TraceColour {
+        self.stats.camera += 1;
+        self.trace(ray, RayKind::Image, 0, 1.0, stack)
+    }
+
+    fn trace(&mut self, ray: &Ray, kind: RayKind, level: u32, weight: f32, stack: &InteriorStack) -> TraceColour {
+        let settings = &self.scene.settings;
+        if level >= settings.max_trace_level || weight < settings.adc_bailout {
+            return TraceColour::default();
+        }
+        match closest_hit(self.prepared, ray, kind, MIN_ISECT_DEPTH, f64::INFINITY, &mut self.scratch) {
+            Some(hit) => self.surface_colour(ray, kind, &hit, level, weight, stack),
+            None => self.sky,
+        }
+    }
+
+    fn surface_colour(&mut self, ray: &Ray, kind: RayKind, hit: &Hit, level: u32, weight: f32, stack: &InteriorStack) -> TraceColour {
+        let prepared = self.prepared;
+        let settings = &self.scene.settings;
+        let level = level + 1;
+        let d = ray.direction;
+        let p = ray.at(hit.t);
+        let outward = if hit.inverse { -hit.normal } else { hit.normal };
+        let from_inside = outward.dot(d) > 0.0;
+        let n = if from_inside { -outward } else { outward };
+        let mat = &prepared.materials[hit.material as usize];
+        let texture = match (&mat.interior_texture, from_inside) {
+            (Some(t), true) => t.clone(),
+            _ => mat.texture.clone(),
+        };
+
+        let mut result = Rgb::BLACK;
+        let mut fil = Rgb::WHITE;
+        let mut trans = 1.0f32;
+        let mut reflections = [None::<PendingReflection>; MAX_LAYERS];
+        let mut top_finish: Option<&Finish> = None;
+        let cos_i = -d.dot(n);
+        for (i, layer) in texture.layers.iter().rev().enumerate().take(MAX_LAYERS) {
+            if trans <= settings.adc_bailout {
+                break;
+            }
+            if top_finish.is_none() {
+                top_finish = Some(&layer.finish);
+            }
+            let c = pigment::evaluate(&layer.pigment, p);
+            let f = &layer.finish;
+            let w = weight * trans;
+            let (amount, r_weight) = self.reflectivity(f, cos_i, c.rgb(), mat.interior, stack, w);
+            if f.reflects() || f.fresnel {
+                reflections[i] = Some(PendingReflection { weight: r_weight, normal: n, amount, exponent: f.reflection_exponent });
+            }
+            let att = opacity(c, self.modern_opacity);
+            let mut local = c.rgb() * f.ambient * settings.ambient_light * att + c.rgb() * f.emission * att;
+            for light in &self.scene.lights {
+                local += self.light_contribution(light, f, c.rgb(), att, p, n, d, mat.flags.double_illuminate, stack);
+            }
+            result += local * fil;
+            fil *= c.transmittance();
+            if f.conserve_energy {
+                fil *= (Rgb::WHITE - amount).map(|x| x.min(1.0));
+            }
+            trans = fil.grey().abs().min(1.0);
+        }
+
+        let mut out_t = 0.0f32;
+        let mut tir = false;
+        if trans > settings.adc_bailout {
+            let tw = weight * fil.max_abs();
+            if let Some(tf) = top_finish {
+                let (col, was_tir, fade) = self.transmit(ray, kind, hit, p, n, level, tw, stack, tf);
+                tir = was_tir;
+                if tir {
+                    result += col.rgb;
+                } else {
+                    result += fade * col.rgb * fil;
+                    out_t = fade.grey() * col.t * trans;
+                }
+            }
+        }
+
+        for r in reflections.iter().flatten() {
+            if tir && r.normal == n {
+                continue;
+            }
+            let col = self.reflect(ray, p, r.normal, outward_facing(outward, d), level, r.weight, stack);
+            let col = if r.exponent != 1.0 {
+                col.map(|x| x.max(0.0).powf(1.0 / r.exponent))
+            } else {
+                col
+            };
+            result += r.amount * col;
+        }
+        TraceColour { rgb: result, t: out_t }
+    }
+
+    /// Reflection amount of a layer and the weight of its reflected ray.
+    fn reflectivity(&self, f: &Finish, cos_i: f64, pigment: Rgb, interior: usize, stack: &InteriorStack, w: f32) -> (Rgb, f32) {
+        let (min, max) = (f.reflection_min, f.reflection_max);
+        let mut r;
+        let weight;
+        if f.fresnel {
+            let n = 1.0 / self.relative_ior(interior, stack);
+            let c = cos_i;
+            let s = n * n + c * c - 1.0;
+            if s > 0.0 {
+                let g = s.sqrt();
+                let fr = 0.5 * (g - c).powi(2) / (g + c).powi(2)
+                    * (1.0 + (c * (g + c) - 1.0).powi(2) / (c * (g - c) + 1.0).powi(2));
+                let fr = fr.clamp(0.0, 1.0) as f32;
+                r = max * fr + min * (1.0 - fr);
+            } else {
+                r = max;
+            }
+            weight = w * r.max_channel();
+        } else {
+            let x = 1.0 - cos_i;
+            let ff = if f.reflection_falloff == 1.0 { x } else { x.powf(f.reflection_falloff as f64) } as f32;
+            r = if ff.abs() < 1e-10 {
+                min
+            } else if (ff - 1.0).abs() < 1e-10 {
+                max
+            } else {
+                max * ff + min * (1.0 - ff)
+            };
+            weight = w * max.max_channel().max(min.max_channel());
+        }
+        if f.reflection_metallic != 0.0 {
+            r = metallic_tint(r, f.reflection_metallic, pigment, cos_i);
+        }
+        (r, weight)
+    }
+
+    /// `n = ior_inside_from / ior_entered` for a surface of `interior` given the ray's stack.
+    fn relative_ior(&self, interior: usize, stack: &InteriorStack) -> f64 {
+        let iors = &self.prepared.interiors;
+        let atm = self.scene.settings.ior as f64;
+        let ior = iors[interior].ior as f64;
+        match stack.top() {
+            None => atm / ior,
+            Some(top) if top == interior => {
+                let mut s = *stack;
+                s.pop();
+                ior / s.top().map_or(atm, |t| iors[t].ior as f64)
+            }
+            Some(_) if stack.contains(interior) => 1.0,
+            Some(top) => iors[top].ior as f64 / ior,
+        }
+    }
+
+    fn reflect(&mut self, ray: &Ray, p: DVec3, nl: DVec3, raw: DVec3, level: u32, weight: f32, stack: &InteriorStack) -> Rgb {
+        let d = ray.direction;
+        let mut r = d - nl * (2.0 * d.dot(nl));
+        if r.dot(raw) < 0.0 {
+            r = if r.dot(nl) < 0.0 { d - raw * (2.0 * d.dot(raw)) } else { r - raw * (2.0 * r.dot(raw)) };
+        }
+        let refl = Ray::new(p, r.normalize());
+        self.stats.reflected += 1;
+        self.trace(&refl, RayKind::Reflection, level, weight, stack).rgb
+    }
+
+    /// Transmission through the surface: the traced colour, whether total
+    /// internal reflection happened, and the interior fade factor.
+    #[allow(clippy::too_many_arguments)]
+    fn transmit(&mut self, ray: &Ray, kind: RayKind, hit: &Hit, p: DVec3, n: DVec3, level: u32, weight: f32, stack: &InteriorStack, top_finish: &Finish) -> (TraceColour, bool, Rgb) {
+        let iors = &self.prepared.interiors;
+        let mat = &self.prepared.materials[hit.material as usize];
+        let id = mat.interior;
+        let atm = self.scene.settings.ior as f64;
+        let ior = iors[id].ior as f64;
+        let mut next = *stack;
+        let mut fade = Rgb::WHITE;
+        let rel = match stack.top() {
+            None => {
+                next.push(id);
+                atm / ior
+            }
+            Some(top) if top == id => {
+                fade = interior_fade(&iors[id], hit.t);
+                next.pop();
+                ior / next.top().map_or(atm, |t| iors[t].ior as f64)
+            }
+            Some(_) if stack.contains(id) => {
+                fade = interior_fade(&iors[id], hit.t);
+                next.remove(id);
+                1.0
+            }
+            Some(top) => {
+                let r = iors[top].ior as f64 / ior;
+                next.push(id);
+                r
+            }
+        };
+        self.stats.transmitted += 1;
+        if (rel - 1.0).abs() < 1e-10 {
+            let through = Ray::new(p, ray.direction);
+            return (self.trace(&through, kind, level - 1, weight, &next), false, fade);
+        }
+        let d = ray.direction;
+        let c = -d.dot(n);
+        let t = 1.0 + rel * rel * (c * c - 1.0);
+        if t < 0.0 {
+            let col = self.reflect(ray, p, n, n, level, weight, stack);
+            let _ = top_finish;
+            return (TraceColour { rgb: col, t: 0.0 }, true, fade);
+        }
+        let dir = d * rel + n * (rel * c - t.sqrt());
+        let refr = Ray::new(p, dir);
+        (self.trace(&refr, kind, level, weight, &next), false, fade)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn light_contribution(&mut self, light: &LightSource, f: &Finish, c: Rgb, att: f32, p: DVec3, n: DVec3, d: DVec3, double_illuminate: bool, stack: &InteriorStack) -> Rgb {
+        let lvec = light.position - p;
+        let dist = lvec.length();
+        let l = lvec / dist;
+        let mut lc = light.colour;
+        if lc.is_near_zero(1e-10) {
+            return Rgb::BLACK;
+        }
+        let cos = n.dot(l);
+        let mut backside = false;
+        if !double_illuminate && cos < 1e-10 {
+            if f.diffuse_back != 0.0 {
+                backside = true;
+            } else {
+                return Rgb::BLACK;
+            }
+        }
+        if !light.shadowless {
+            lc = self.shadow_filter(p, l, dist, lc, stack);
+        }
+        if lc.is_near_zero(1e-10) {
+            return Rgb::BLACK;
+        }
+        let mut sum = Rgb::BLACK;
+        let kd = if backside { f.diffuse_back } else { f.diffuse };
+        if kd > 0.0 {
+            let ca = cos.abs();
+            let i = if f.brilliance == 1.0 { ca } else { ca.powf(f.brilliance as f64) } as f32;
+            sum += c * lc * (i * kd * att);
+        }
+        if !light.shadowless && !backside {
+            if f.phong > 0.0 {
+                let r = d - n * (2.0 * d.dot(n));
+                let cr = r.dot(l);
+                if cr > 0.0 && (f.phong_size < 60.0 || cr > 0.0008) {
+                    let i = f.phong * cr.powf(f.phong_size as f64) as f32;
+                    sum += metallic_tint(lc, f.metallic, c, cos) * i;
+                }
+            }
+            if f.specular > 0.0 {
+                let h = (l - d) * 0.5;
+                let hl = h.length();
+                if hl > 0.0 {
+                    let ch = h.dot(n) / hl;
+                    if ch > 0.0 {
+                        let i = f.specular * ch.powf(f.roughness_exponent as f64) as f32;
+                        sum += metallic_tint(lc, f.metallic, c, cos) * i;
+                    }
+                }
+            }
+        }
+        sum
+    }
+
+    /// The light colour arriving at `p` along the shadow ray towards the
+    /// light: blocked by opaque objects, filtered by transparent ones.
+    fn shadow_filter(&mut self, p: DVec3, l: DVec3, dist: f64, lc: Rgb, stack: &InteriorStack) -> Rgb {
+        let prepared = self.prepared;
+        let mut colour = lc;
+        let mut origin = p;
+        let mut remaining = dist;
+        let mut inside = *stack;
+        loop {
+            let ray = Ray::new(origin, l);
+            self.stats.shadow += 1;
+            let Some(hit) = closest_hit(prepared, &ray, RayKind::Shadow, SHADOW_TOLERANCE, remaining - SHADOW_TOLERANCE, &mut self.scratch) else {
+                return colour;
+            };
+            let mat = &prepared.materials[hit.material as usize];
+            if mat.opaque {
+                return Rgb::BLACK;
+            }
+            let q = ray.at(hit.t);
+            let interior = &prepared.interiors[mat.interior];
+            let cos = hit.normal.dot(l).abs();
+            for layer in &mat.texture.layers {
+                let c = pigment::evaluate(&layer.pigment, q);
+                colour *= c.transmittance();
+                if interior.caustics != 0.0 {
+                    colour *= 1.0 + cos.powf(45.0 * interior.caustics as f64) as f32;
+                }
+            }
+            if inside.contains(mat.interior) {
+                if interior.fade_power > 0.0 {
+                    colour *= interior_fade(interior, hit.t);
+                }
+                inside.remove(mat.interior);
+            } else {
+                inside.push(mat.interior);
+            }
+            if colour.is_near_zero(1e-10) {
+                return Rgb::BLACK;
+            }
+            origin = q;
+            remaining -= hit.t;
+        }
+    }
+}
+
+fn outward_facing(outward: DVec3, d: DVec3) -> DVec3 {
+    if outward.dot(d) > 0.0 {
+        -outward
+    } else {
+        outward
+    }
+}
+
+/// Attenuation of light travelling `t` inside an interior.
+fn interior_fade(i: &rovray_scene::Interior, t: f64) -> Rgb {
+    if i.fade_distance.abs() <= 1e-10 {
+        return Rgb::splat(i.old_refraction);
+    }
+    let fc = i.fade_colour;
+    let fade = if i.fade_power >= 1000.0 {
+        let k = t / i.fade_distance as f64;
+        Rgb::new(
+            (-(1.0 - fc.r as f64) * k).exp() as f32,
+            (-(1.0 - fc.g as f64) * k).exp() as f32,
+            (-(1.0 - fc.b as f64) * k).exp() as f32,
+        )
+    } else {
+        let k = (1.0 + (t / i.fade_distance as f64).powf(i.fade_power as f64)) as f32;
+        fc + (Rgb::WHITE - fc) / k
+    };
+    fade * i.old_refraction
+}

@@ -1,1 +1,138 @@
+//! Image comparison against POV-Ray: the verdicts (exact, close), the
+//! side-by-side picture written when images differ, and in-process rendering
+//! of a scene file the way the `rovray` command renders it.
 
+use image::{Rgb, RgbImage};
+use rovray_render::{Curve, Encoding, RenderOptions};
+use std::path::{Path, PathBuf};
+
+/// POV-Ray's include folder on Debian.
+pub const SYSTEM_INCLUDE: &str = "/usr/share/povray-3.7/include";
+
+/// How close two images are.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// At least 99.9 % of pixels within 1/255 on every channel.
+    Exact,
+    /// At least 99 % of pixels within 8/255.
+    Close,
+    /// Neither.
+    Different,
+}
+
+impl Verdict {
+    /// Lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Verdict::Exact => "exact",
+            Verdict::Close => "close",
+            Verdict::Different => "different",
+        }
+    }
+}
+
+/// The result of comparing two images.
+#[derive(Clone, Copy, Debug)]
+pub struct Comparison {
+    /// Fraction of pixels within 1/255 on every channel.
+    pub within_1: f64,
+    /// Fraction of pixels within 8/255 on every channel.
+    pub within_8: f64,
+    /// Largest channel difference.
+    pub max_diff: u8,
+    /// The verdict.
+    pub verdict: Verdict,
+}
+
+/// Compares `ours` with `reference` pixel by pixel.
+pub fn compare(ours: &RgbImage, reference: &RgbImage) -> Comparison {
+    if ours.dimensions() != reference.dimensions() {
+        return Comparison { within_1: 0.0, within_8: 0.0, max_diff: 255, verdict: Verdict::Different };
+    }
+    let (mut n1, mut n8, mut max) = (0usize, 0usize, 0u8);
+    for (a, b) in ours.pixels().zip(reference.pixels()) {
+        let d = (0..3).map(|i| a[i].abs_diff(b[i])).max().unwrap_or(0);
+        max = max.max(d);
+        n1 += usize::from(d <= 1);
+        n8 += usize::from(d <= 8);
+    }
+    let total = (ours.width() * ours.height()).max(1) as f64;
+    let (within_1, within_8) = (n1 as f64 / total, n8 as f64 / total);
+    let verdict = if within_1 >= 0.999 {
+        Verdict::Exact
+    } else if within_8 >= 0.99 {
+        Verdict::Close
+    } else {
+        Verdict::Different
+    };
+    Comparison { within_1, within_8, max_diff: max, verdict }
+}
+
+/// rovray's image, the reference and their difference amplified ×16, side
+/// by side in one picture.
+pub fn side_by_side(ours: &RgbImage, reference: &RgbImage) -> RgbImage {
+    let (w, h) = reference.dimensions();
+    let mut out = RgbImage::new(w * 3, h);
+    for y in 0..h {
+        for x in 0..w {
+            let b = *reference.get_pixel(x, y);
+            let a = if x < ours.width() && y < ours.height() { *ours.get_pixel(x, y) } else { Rgb([255, 0, 255]) };
+            out.put_pixel(x, y, a);
+            out.put_pixel(x + w, y, b);
+            let d = Rgb([0, 1, 2].map(|i| (a[i].abs_diff(b[i]) as u32 * 16).min(255) as u8));
+            out.put_pixel(x + 2 * w, y, d);
+        }
+    }
+    out
+}
+
+/// Include search folders for a scene: its folder, then the system includes.
+pub fn library_paths(scene: &Path) -> Vec<PathBuf> {
+    let mut v = vec![scene.parent().map_or(PathBuf::from("."), Path::to_path_buf)];
+    if Path::new(SYSTEM_INCLUDE).is_dir() {
+        v.push(PathBuf::from(SYSTEM_INCLUDE));
+    }
+    v
+}
+
+/// Renders a scene file in-process to 8-bit RGB, as `rovray +W +H -A` would.
+pub fn render_file(scene: &Path, width: u32, height: u32) -> Result<RgbImage, String> {
+    let opts = rovray_sdl::ParseOptions {
+        library_paths: library_paths(scene),
+        width,
+        height,
+        ..Default::default()
+    };
+    let out = rovray_sdl::parse_file(scene, opts);
+    let parsed = match &out.result {
+        Err(d) => return Err(d.render(&out.sources)),
+        Ok(_) if !out.unsupported.is_empty() => {
+            return Err(out.unsupported.iter().map(|d| d.render(&out.sources)).collect())
+        }
+        Ok(s) => s,
+    };
+    let rendered = rovray_render::render(parsed, &RenderOptions { width, height, alpha: false }, &|_, _| {});
+    let enc = Encoding::for_scene(parsed.settings.assumed_gamma, parsed.version, Curve::Srgb);
+    let bytes = rovray_render::output::encode_rgb8(&rendered.image, &enc);
+    RgbImage::from_raw(width, height, bytes).ok_or_else(|| "image size mismatch".to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn verdicts_follow_the_thresholds() {
+        let a = RgbImage::from_pixel(100, 10, Rgb([10, 10, 10]));
+        let mut b = a.clone();
+        assert_eq!(compare(&a, &b).verdict, Verdict::Exact);
+        b.put_pixel(0, 0, Rgb([12, 10, 10]));
+        assert_eq!(compare(&a, &b).verdict, Verdict::Exact, "one pixel in 1000 may differ");
+        b.put_pixel(1, 0, Rgb([12, 10, 10]));
+        assert_eq!(compare(&a, &b).verdict, Verdict::Close);
+        for x in 0..11 {
+            b.put_pixel(x, 1, Rgb([30, 10, 10]));
+        }
+        assert_eq!(compare(&a, &b).verdict, Verdict::Different);
+    }
+}

@@ -17,6 +17,11 @@ impl InteriorStack {
         (self.len > 0).then(|| self.ids[self.len as usize - 1] as usize)
     }
 
+    /// Number of interiors on the stack.
+    pub fn depth(&self) -> usize {
+        self.len as usize
+    }
+
     /// Enters an interior (ignored when full).
     pub fn push(&mut self, id: usize) {
         if (self.len as usize) < CAPACITY {

@@ -135,6 +135,11 @@ fn samples(img: &Image, enc: &Encoding, alpha: bool, bits: u32) -> Vec<u32> {
     out
 }
 
+/// The image as 8-bit RGB samples, as an 8-bit PNG without alpha stores them.
+pub fn encode_rgb8(img: &Image, enc: &Encoding) -> Vec<u8> {
+    samples(img, enc, false, 8).into_iter().map(|v| v as u8).collect()
+}
+
 /// Writes `img` to `path` in `format`.
 pub fn write(img: &Image, path: &Path, format: Format, enc: &Encoding, alpha: bool, bits: u32) -> Result<(), String> {
     match format {

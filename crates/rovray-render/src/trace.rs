@@ -145,24 +145,29 @@ impl<'a> Tracer<'a> {
     /// Traces a camera ray.
     pub fn trace_camera_ray(&mut self, ray: &Ray, stack: &InteriorStack) -> TraceColour {
         self.stats.camera += 1;
-        self.trace(ray, RayKind::Image, 0, 1.0, stack)
+        self.trace(ray, RayKind::Image, 0, 1.0, stack, false)
     }
 
-    fn trace(&mut self, ray: &Ray, kind: RayKind, level: u32, weight: f32, stack: &InteriorStack) -> TraceColour {
+    /// POV-Ray's `TraceRay`: `level` is the trace level of the surface the
+    /// ray leaves. The level check applies to every ray; a continued ray
+    /// (straight through a surface with relative ior 1) does not raise the
+    /// level of the surface it reaches.
+    fn trace(&mut self, ray: &Ray, kind: RayKind, level: u32, weight: f32, stack: &InteriorStack, continued: bool) -> TraceColour {
         let settings = &self.scene.settings;
         if level >= settings.max_trace_level || weight < settings.adc_bailout {
             return TraceColour::default();
         }
+        let level = if continued { level } else { level + 1 };
         match closest_hit(self.prepared, ray, kind, MIN_ISECT_DEPTH, f64::INFINITY, &mut self.scratch) {
             Some(hit) => self.surface_colour(ray, kind, &hit, level, weight, stack),
             None => self.sky,
         }
     }
 
+    /// The colour of a hit surface; `level` is its trace level.
     fn surface_colour(&mut self, ray: &Ray, kind: RayKind, hit: &Hit, level: u32, weight: f32, stack: &InteriorStack) -> TraceColour {
         let prepared = self.prepared;
         let settings = &self.scene.settings;
-        let level = level + 1;
         let d = ray.direction;
         let p = ray.at(hit.t);
         let outward = if hit.inverse { -hit.normal } else { hit.normal };
@@ -215,7 +220,7 @@ impl<'a> Tracer<'a> {
                 let (col, was_tir, fade) = self.transmit(ray, kind, hit, p, n, level, tw, stack, tf);
                 tir = was_tir;
                 if tir {
-                    result += col.rgb;
+                    result += fade * col.rgb;
                 } else {
                     result += fade * col.rgb * fil;
                     out_t = fade.grey() * col.t * trans;
@@ -244,7 +249,7 @@ impl<'a> Tracer<'a> {
         let mut r;
         let weight;
         if f.fresnel {
-            let n = 1.0 / self.relative_ior(interior, stack);
+            let n = self.fresnel_ior(interior, stack);
             let c = cos_i;
             let s = n * n + c * c - 1.0;
             if s > 0.0 {
@@ -275,20 +280,17 @@ impl<'a> Tracer<'a> {
         (r, weight)
     }
 
-    /// `n = ior_inside_from / ior_entered` for a surface of `interior` given the ray's stack.
-    fn relative_ior(&self, interior: usize, stack: &InteriorStack) -> f64 {
+    /// The relative index of refraction the Fresnel reflection uses (POV-Ray's
+    /// `ComputeRelativeIOR`, which differs from the refraction stack logic).
+    fn fresnel_ior(&self, interior: usize, stack: &InteriorStack) -> f64 {
         let iors = &self.prepared.interiors;
         let atm = self.scene.settings.ior as f64;
         let ior = iors[interior].ior as f64;
         match stack.top() {
-            None => atm / ior,
-            Some(top) if top == interior => {
-                let mut s = *stack;
-                s.pop();
-                ior / s.top().map_or(atm, |t| iors[t].ior as f64)
-            }
-            Some(_) if stack.contains(interior) => 1.0,
-            Some(top) => iors[top].ior as f64 / ior,
+            None => ior / atm,
+            Some(_) if stack.contains(interior) && stack.depth() == 1 => atm / ior,
+            Some(top) if stack.contains(interior) => iors[top].ior as f64 / ior,
+            Some(top) => ior / iors[top].ior as f64,
         }
     }
 
@@ -300,7 +302,7 @@ impl<'a> Tracer<'a> {
         }
         let refl = Ray::new(p, r.normalize());
         self.stats.reflected += 1;
-        self.trace(&refl, RayKind::Reflection, level, weight, stack).rgb
+        self.trace(&refl, RayKind::Reflection, level, weight, stack, false).rgb
     }
 
     /// Transmission through the surface: the traced colour, whether total
@@ -313,19 +315,19 @@ impl<'a> Tracer<'a> {
         let atm = self.scene.settings.ior as f64;
         let ior = iors[id].ior as f64;
         let mut next = *stack;
-        let mut fade = Rgb::WHITE;
+        let mut fade = Rgb::splat(iors[id].old_refraction);
         let rel = match stack.top() {
             None => {
                 next.push(id);
                 atm / ior
             }
             Some(top) if top == id => {
-                fade = interior_fade(&iors[id], hit.t);
+                fade *= interior_fade(&iors[id], hit.t);
                 next.pop();
                 ior / next.top().map_or(atm, |t| iors[t].ior as f64)
             }
             Some(_) if stack.contains(id) => {
-                fade = interior_fade(&iors[id], hit.t);
+                fade *= interior_fade(&iors[id], hit.t);
                 next.remove(id);
                 1.0
             }
@@ -338,7 +340,7 @@ impl<'a> Tracer<'a> {
         self.stats.transmitted += 1;
         if (rel - 1.0).abs() < 1e-10 {
             let through = Ray::new(p, ray.direction);
-            return (self.trace(&through, kind, level - 1, weight, &next), false, fade);
+            return (self.trace(&through, kind, level, weight, &next, true), false, fade);
         }
         let d = ray.direction;
         let c = -d.dot(n);
@@ -350,7 +352,7 @@ impl<'a> Tracer<'a> {
         }
         let dir = d * rel + n * (rel * c - t.sqrt());
         let refr = Ray::new(p, dir);
-        (self.trace(&refr, kind, level, weight, &next), false, fade)
+        (self.trace(&refr, kind, level, weight, &next, false), false, fade)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -381,16 +383,17 @@ impl<'a> Tracer<'a> {
         let kd = if backside { f.diffuse_back } else { f.diffuse };
         if kd > 0.0 {
             let ca = cos.abs();
-            let i = if f.brilliance == 1.0 { ca } else { ca.powf(f.brilliance as f64) } as f32;
-            sum += c * lc * (i * kd * att);
+            let i = if f.brilliance == 1.0 { ca } else { ca.powf(f.brilliance as f64) };
+            let k = i * (kd as f64 * att as f64);
+            sum += c * (k as f32) * lc;
         }
         if !light.shadowless && !backside {
             if f.phong > 0.0 {
                 let r = d - n * (2.0 * d.dot(n));
                 let cr = r.dot(l);
-                if cr > 0.0 && (f.phong_size < 60.0 || cr > 0.0008) {
-                    let i = f.phong * cr.powf(f.phong_size as f64) as f32;
-                    sum += metallic_tint(lc, f.metallic, c, cos) * i;
+                if cr > 0.0 {
+                    let i = if f.phong_size < 60.0 || cr > 0.0008 { f.phong as f64 * cr.powf(f.phong_size as f64) } else { 0.0 };
+                    sum += metallic_tint(lc, f.metallic, c, cos) * i as f32;
                 }
             }
             if f.specular > 0.0 {
@@ -399,8 +402,8 @@ impl<'a> Tracer<'a> {
                 if hl > 0.0 {
                     let ch = h.dot(n) / hl;
                     if ch > 0.0 {
-                        let i = f.specular * ch.powf(f.roughness_exponent as f64) as f32;
-                        sum += metallic_tint(lc, f.metallic, c, cos) * i;
+                        let i = f.specular as f64 * ch.powf(f.roughness_exponent as f64);
+                        sum += metallic_tint(lc, f.metallic, c, cos) * i as f32;
                     }
                 }
             }
@@ -437,7 +440,7 @@ impl<'a> Tracer<'a> {
                 }
             }
             if inside.contains(mat.interior) {
-                if interior.fade_power > 0.0 {
+                if interior.fade_power > 0.0 && interior.fade_distance.abs() > 1e-10 {
                     colour *= interior_fade(interior, hit.t);
                 }
                 inside.remove(mat.interior);
@@ -464,7 +467,7 @@ fn outward_facing(outward: DVec3, d: DVec3) -> DVec3 {
 /// Attenuation of light travelling `t` inside an interior.
 fn interior_fade(i: &rovray_scene::Interior, t: f64) -> Rgb {
     if i.fade_distance.abs() <= 1e-10 {
-        return Rgb::splat(i.old_refraction);
+        return Rgb::WHITE;
     }
     let fc = i.fade_colour;
     let fade = if i.fade_power >= 1000.0 {
@@ -478,5 +481,5 @@ fn interior_fade(i: &rovray_scene::Interior, t: f64) -> Rgb {
         let k = (1.0 + (t / i.fade_distance as f64).powf(i.fade_power as f64)) as f32;
         fc + (Rgb::WHITE - fc) / k
     };
-    fade * i.old_refraction
+    fade
 }

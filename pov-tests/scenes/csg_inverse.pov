@@ -1,0 +1,8 @@
+// inverse turns an object inside out: an intersection with an inverted sphere.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <1.5, 3, -5> look_at <0, 0.7, 0> }
+light_source { <4, 7, -3> rgb 1 }
+plane { y, 0 pigment { checker rgb 0.9 rgb 0.5 } }
+intersection { box { <-1, 0, -1>, <1, 1.5, 1> } sphere { <0, 1.5, -1>, 1 inverse }
+  pigment { rgb <0.8, 0.4, 1> } }

@@ -47,7 +47,12 @@ pub struct Comparison {
 /// Compares `ours` with `reference` pixel by pixel.
 pub fn compare(ours: &RgbImage, reference: &RgbImage) -> Comparison {
     if ours.dimensions() != reference.dimensions() {
-        return Comparison { within_1: 0.0, within_8: 0.0, max_diff: 255, verdict: Verdict::Different };
+        return Comparison {
+            within_1: 0.0,
+            within_8: 0.0,
+            max_diff: 255,
+            verdict: Verdict::Different,
+        };
     }
     let (mut n1, mut n8, mut max) = (0usize, 0usize, 0u8);
     for (a, b) in ours.pixels().zip(reference.pixels()) {
@@ -65,7 +70,12 @@ pub fn compare(ours: &RgbImage, reference: &RgbImage) -> Comparison {
     } else {
         Verdict::Different
     };
-    Comparison { within_1, within_8, max_diff: max, verdict }
+    Comparison {
+        within_1,
+        within_8,
+        max_diff: max,
+        verdict,
+    }
 }
 
 /// rovray's image, the reference and their difference amplified ×16, side
@@ -76,7 +86,11 @@ pub fn side_by_side(ours: &RgbImage, reference: &RgbImage) -> RgbImage {
     for y in 0..h {
         for x in 0..w {
             let b = *reference.get_pixel(x, y);
-            let a = if x < ours.width() && y < ours.height() { *ours.get_pixel(x, y) } else { Rgb([255, 0, 255]) };
+            let a = if x < ours.width() && y < ours.height() {
+                *ours.get_pixel(x, y)
+            } else {
+                Rgb([255, 0, 255])
+            };
             out.put_pixel(x, y, a);
             out.put_pixel(x + w, y, b);
             let d = Rgb([0, 1, 2].map(|i| (a[i].abs_diff(b[i]) as u32 * 16).min(255) as u8));
@@ -111,7 +125,15 @@ pub fn render_file(scene: &Path, width: u32, height: u32) -> Result<RgbImage, St
         }
         Ok(s) => s,
     };
-    let rendered = rovray_render::render(parsed, &RenderOptions { width, height, alpha: false }, &|_, _| {});
+    let rendered = rovray_render::render(
+        parsed,
+        &RenderOptions {
+            width,
+            height,
+            alpha: false,
+        },
+        &|_, _| {},
+    );
     let enc = Encoding::for_scene(parsed.settings.assumed_gamma, parsed.version, Curve::Srgb);
     let bytes = rovray_render::output::encode_rgb8(&rendered.image, &enc);
     RgbImage::from_raw(width, height, bytes).ok_or_else(|| "image size mismatch".to_string())

@@ -13,7 +13,10 @@ const HEIGHT: u32 = 120;
 
 fn check(scene: &Path, reference: &Path, out_dir: &Path) -> Result<(), Failed> {
     let text = std::fs::read_to_string(scene).map_err(|e| e.to_string())?;
-    let close_ok = text.lines().next().is_some_and(|l| l.starts_with("// tolerance: close"));
+    let close_ok = text
+        .lines()
+        .next()
+        .is_some_and(|l| l.starts_with("// tolerance: close"));
     let reference = image::open(reference).map_err(|e| format!("reference: {e}"))?.to_rgb8();
     let ours = render_file(scene, WIDTH, HEIGHT)?;
     let c = compare(&ours, &reference);

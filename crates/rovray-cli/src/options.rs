@@ -122,7 +122,10 @@ fn system_ini() -> Option<PathBuf> {
 
 fn parse_bool(v: &str) -> bool {
     let v = v.trim().to_ascii_lowercase();
-    v.is_empty() || ["on", "true", "yes", "1"].iter().any(|t| t.starts_with(&v) || v.starts_with(t))
+    v.is_empty()
+        || ["on", "true", "yes", "1"]
+            .iter()
+            .any(|t| t.starts_with(&v) || v.starts_with(t))
 }
 
 fn num<T: std::str::FromStr>(v: &str, what: &str) -> Result<T, String> {
@@ -178,7 +181,8 @@ impl Options {
 
     /// Reads an INI file; options in `[sections]` apply only to the requested one.
     pub fn read_ini(&mut self, path: &Path, section: Option<&str>) -> Result<(), String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read INI file {}: {e}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).map_err(|e| format!("cannot read INI file {}: {e}", path.display()))?;
         let mut active = true;
         for (n, raw) in text.lines().enumerate() {
             let line = raw.trim();
@@ -211,7 +215,11 @@ impl Options {
         match key.as_str() {
             "input_file_name" => self.input = Some(PathBuf::from(v)),
             "output_file_name" => {
-                self.output = if v == "-" { Output::Stdout } else { Output::File(PathBuf::from(v)) }
+                self.output = if v == "-" {
+                    Output::Stdout
+                } else {
+                    Output::File(PathBuf::from(v))
+                }
             }
             "width" => self.width = num(v, k)?,
             "height" => self.height = num(v, k)?,
@@ -234,7 +242,9 @@ impl Options {
             "final_clock" => self.clocks.1 = num(v, k)?,
             "version" => self.version = Some(num(v, k)?),
             "declare" => {
-                let (name, value) = v.split_once('=').ok_or_else(|| format!("Declare needs NAME=VALUE, got '{v}'"))?;
+                let (name, value) = v
+                    .split_once('=')
+                    .ok_or_else(|| format!("Declare needs NAME=VALUE, got '{v}'"))?;
                 self.declares.push((name.trim().to_string(), num(value, "Declare")?));
             }
             "work_threads" => self.threads = Some(num(v, k)?),
@@ -242,17 +252,46 @@ impl Options {
             "verbose" => self.verbose = parse_bool(v),
             "file_gamma" => self.file_gamma = gamma(v)?,
             "include_ini" => self.read_ini(Path::new(v), None)?,
-            "display" | "pause_when_done" | "display_gamma" | "bounding" | "bounding_threshold"
-            | "remove_bounds" | "split_unions" | "render_block_size" | "bounding_method"
-            | "render_pattern" | "render_block_step" | "warning_level" | "all_console" | "all_file"
-            | "debug_console" | "debug_file" | "fatal_console" | "fatal_file" | "render_console"
-            | "render_file" | "statistic_console" | "statistic_file" | "warning_console"
-            | "warning_file" | "test_abort" | "test_abort_count" | "cyclic_animation"
-            | "subset_start_frame" | "subset_end_frame" | "frame_step" | "continue_trace"
-            | "create_ini" | "high_reproducibility" | "preview_start_size" | "preview_end_size"
-            | "draw_vistas" | "light_buffer" | "vista_buffer" | "dither" | "dither_method" => {
-                self.ignored.push(k.trim().to_string())
-            }
+            "display"
+            | "pause_when_done"
+            | "display_gamma"
+            | "bounding"
+            | "bounding_threshold"
+            | "remove_bounds"
+            | "split_unions"
+            | "render_block_size"
+            | "bounding_method"
+            | "render_pattern"
+            | "render_block_step"
+            | "warning_level"
+            | "all_console"
+            | "all_file"
+            | "debug_console"
+            | "debug_file"
+            | "fatal_console"
+            | "fatal_file"
+            | "render_console"
+            | "render_file"
+            | "statistic_console"
+            | "statistic_file"
+            | "warning_console"
+            | "warning_file"
+            | "test_abort"
+            | "test_abort_count"
+            | "cyclic_animation"
+            | "subset_start_frame"
+            | "subset_end_frame"
+            | "frame_step"
+            | "continue_trace"
+            | "create_ini"
+            | "high_reproducibility"
+            | "preview_start_size"
+            | "preview_end_size"
+            | "draw_vistas"
+            | "light_buffer"
+            | "vista_buffer"
+            | "dither"
+            | "dither_method" => self.ignored.push(k.trim().to_string()),
             _ => return Err(format!("Unknown key '{}' in INI file or option", k.trim())),
         }
         Ok(())
@@ -265,7 +304,11 @@ impl Options {
             Some('N') | None => Format::Png,
             Some('P') => Format::Ppm,
             Some('E') => Format::Exr,
-            Some(other) => return Err(format!("output file type '{other}' is not supported yet (use N, P or E)")),
+            Some(other) => {
+                return Err(format!(
+                    "output file type '{other}' is not supported yet (use N, P or E)"
+                ))
+            }
         };
         let rest: String = chars.collect();
         let digits: String = rest.chars().take_while(|c| c.is_ascii_digit()).collect();
@@ -316,7 +359,11 @@ impl Options {
             self.input = Some(PathBuf::from(val(1)));
         } else if is!("O") && has_value(1) {
             let v = val(1);
-            self.output = if v == "-" { Output::Stdout } else { Output::File(PathBuf::from(v)) };
+            self.output = if v == "-" {
+                Output::Stdout
+            } else {
+                Output::File(PathBuf::from(v))
+            };
         } else if is!("F") {
             self.output_to_file = on;
             if has_value(1) {
@@ -349,9 +396,23 @@ impl Options {
             self.quality = num(&val(1), "+Q")?;
         } else if is!("V") {
             self.verbose = on;
-        } else if is!("D") || is!("P") || is!("X") || is!("C") || is!("B") || is!("MB") || is!("UR")
-            || is!("SU") || is!("G") || is!("TH") || is!("RF") || is!("RP") || is!("RS") || is!("RVP")
-            || is!("SF") || is!("EF") || is!("STP")
+        } else if is!("D")
+            || is!("P")
+            || is!("X")
+            || is!("C")
+            || is!("B")
+            || is!("MB")
+            || is!("UR")
+            || is!("SU")
+            || is!("G")
+            || is!("TH")
+            || is!("RF")
+            || is!("RP")
+            || is!("RS")
+            || is!("RVP")
+            || is!("SF")
+            || is!("EF")
+            || is!("STP")
         {
             self.ignored.push(s.to_string());
         } else if is!("SC") || is!("EC") || is!("SR") || is!("ER") {
@@ -377,7 +438,13 @@ fn ini_value(v: &str) -> String {
     if let Some(rest) = v.strip_prefix('"').or_else(|| v.strip_prefix('\'')) {
         return rest.split(['"', '\'']).next().unwrap_or("").to_string();
     }
-    v.split([';', '#']).next().unwrap_or("").split_whitespace().next().unwrap_or("").to_string()
+    v.split([';', '#'])
+        .next()
+        .unwrap_or("")
+        .split_whitespace()
+        .next()
+        .unwrap_or("")
+        .to_string()
 }
 
 #[cfg(test)]
@@ -391,7 +458,15 @@ mod tests {
 
     #[test]
     fn povray_switches() {
-        let o = parse(&["+Iscene.pov", "+Oout.png", "+W320", "+H240", "-A", "+FN16", "+L/tmp/inc"]);
+        let o = parse(&[
+            "+Iscene.pov",
+            "+Oout.png",
+            "+W320",
+            "+H240",
+            "-A",
+            "+FN16",
+            "+L/tmp/inc",
+        ]);
         assert_eq!(o.input, Some(PathBuf::from("scene.pov")));
         assert_eq!(o.output, Output::File(PathBuf::from("out.png")));
         assert_eq!((o.width, o.height), (320, 240));

@@ -17,7 +17,11 @@ const SYSTEM_INCLUDE: &str = "/usr/share/povray-3.7/include";
 fn parse_options(o: &Options, input: &Path) -> ParseOptions {
     let mut library_paths = Vec::new();
     if let Some(dir) = input.parent() {
-        library_paths.push(if dir.as_os_str().is_empty() { PathBuf::from(".") } else { dir.to_path_buf() });
+        library_paths.push(if dir.as_os_str().is_empty() {
+            PathBuf::from(".")
+        } else {
+            dir.to_path_buf()
+        });
     }
     library_paths.extend(o.library_paths.iter().cloned());
     let sys = PathBuf::from(SYSTEM_INCLUDE);
@@ -50,7 +54,11 @@ fn report(out: &ParseOutcome, show_warnings: bool) -> Result<(), ExitCode> {
     match &out.result {
         Err(d) => {
             eprint!("{}", d.render(&out.sources));
-            Err(ExitCode::from(if d.kind == Kind::Unsupported { EXIT_UNSUPPORTED } else { 1 }))
+            Err(ExitCode::from(if d.kind == Kind::Unsupported {
+                EXIT_UNSUPPORTED
+            } else {
+                1
+            }))
         }
         Ok(_) if !out.unsupported.is_empty() => {
             for d in &out.unsupported {
@@ -104,12 +112,19 @@ pub fn render(args: &[String]) -> ExitCode {
 
     let t1 = Instant::now();
     let bar = ProgressBar::new(1);
-    bar.set_style(ProgressStyle::with_template("{bar:40} {pos}/{len} blocks {elapsed}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} blocks {elapsed}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
     let progress = |done: usize, total: usize| {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     };
-    let opts = RenderOptions { width: o.width, height: o.height, alpha: o.alpha };
+    let opts = RenderOptions {
+        width: o.width,
+        height: o.height,
+        alpha: o.alpha,
+    };
     let rendered = rovray_render::render(&scene, &opts, &progress);
     bar.finish_and_clear();
     let render_time = t1.elapsed();
@@ -118,7 +133,14 @@ pub fn render(args: &[String]) -> ExitCode {
         let enc = Encoding::for_scene(scene.settings.assumed_gamma, scene.version, o.file_gamma);
         let result = match &o.output {
             Output::Stdout => write_stdout(&rendered.image, o.format, &enc, o.alpha, o.bits),
-            Output::File(p) => write_atomic(&rendered.image, &with_extension(p, o.format), o.format, &enc, o.alpha, o.bits),
+            Output::File(p) => write_atomic(
+                &rendered.image,
+                &with_extension(p, o.format),
+                o.format,
+                &enc,
+                o.alpha,
+                o.bits,
+            ),
             Output::Default => {
                 let stem = input.file_stem().unwrap_or_default();
                 let p = PathBuf::from(stem).with_extension(extension(o.format));
@@ -157,9 +179,22 @@ fn with_extension(p: &Path, f: Format) -> PathBuf {
 
 /// Writes to a temporary file beside the target, then renames it, so an
 /// interrupted or failed write never leaves a partial image.
-fn write_atomic(img: &rovray_render::Image, path: &Path, f: Format, enc: &Encoding, alpha: bool, bits: u32) -> Result<(), String> {
-    let dir = path.parent().filter(|d| !d.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or("output path has no file name")?.to_string_lossy();
+fn write_atomic(
+    img: &rovray_render::Image,
+    path: &Path,
+    f: Format,
+    enc: &Encoding,
+    alpha: bool,
+    bits: u32,
+) -> Result<(), String> {
+    let dir = path
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .ok_or("output path has no file name")?
+        .to_string_lossy();
     let tmp = dir.join(format!(".{name}.rovray-{}.tmp", std::process::id()));
     let result = rovray_render::output::write(img, &tmp, f, enc, alpha, bits)
         .and_then(|_| std::fs::rename(&tmp, path).map_err(|e| e.to_string()));

@@ -13,7 +13,11 @@ pub struct CameraRays<'a> {
 impl<'a> CameraRays<'a> {
     /// Rays of `camera` for a `width × height` image.
     pub fn new(camera: &'a Camera, width: u32, height: u32) -> Self {
-        CameraRays { camera, width: width as f64, height: height as f64 }
+        CameraRays {
+            camera,
+            width: width as f64,
+            height: height as f64,
+        }
     }
 
     /// Whether every ray starts at the same point (so the starting interior

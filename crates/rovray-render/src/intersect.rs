@@ -33,7 +33,7 @@ fn skipped(scene: &PreparedScene, leaf: &Leaf, kind: RayKind) -> bool {
 /// Whether world point `p` is inside `node`.
 pub fn inside(node: &Node, p: DVec3) -> bool {
     match node {
-        Node::Leaf(l) => l.prim.inside(p, l.transform.as_ref()) != l.inverse,
+        Node::Leaf(l) => l.prim.inside(p, l.transform.as_deref()) != l.inverse,
         Node::Csg { op, children } => match op {
             CsgOp::Union | CsgOp::Merge => children.iter().any(|c| inside(c, p)),
             CsgOp::Intersection => children.iter().all(|c| inside(c, p)),
@@ -42,14 +42,21 @@ pub fn inside(node: &Node, p: DVec3) -> bool {
 }
 
 /// Appends every hit of `node` along `ray` to `out`.
-pub fn all_hits(scene: &PreparedScene, node: &Node, ray: &Ray, kind: RayKind, out: &mut Vec<Hit>, prim_scratch: &mut Vec<crate::shapes::PrimHit>) {
+pub fn all_hits(
+    scene: &PreparedScene,
+    node: &Node,
+    ray: &Ray,
+    kind: RayKind,
+    out: &mut Vec<Hit>,
+    prim_scratch: &mut Vec<crate::shapes::PrimHit>,
+) {
     match node {
         Node::Leaf(l) => {
             if skipped(scene, l, kind) {
                 return;
             }
             prim_scratch.clear();
-            l.prim.intersect(ray, l.transform.as_ref(), prim_scratch);
+            l.prim.intersect(ray, l.transform.as_deref(), prim_scratch);
             out.extend(prim_scratch.iter().map(|h| Hit {
                 t: h.t,
                 normal: h.normal,
@@ -104,7 +111,14 @@ pub struct Scratch {
 }
 
 /// The closest hit with `min_t < t < max_t`, skipping objects by `kind`.
-pub fn closest_hit(scene: &PreparedScene, ray: &Ray, kind: RayKind, min_t: f64, max_t: f64, scratch: &mut Scratch) -> Option<Hit> {
+pub fn closest_hit(
+    scene: &PreparedScene,
+    ray: &Ray,
+    kind: RayKind,
+    min_t: f64,
+    max_t: f64,
+    scratch: &mut Scratch,
+) -> Option<Hit> {
     let inv_dir = ray.direction.recip();
     let mut best: Option<Hit> = None;
     let mut limit = max_t;

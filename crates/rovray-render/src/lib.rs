@@ -88,7 +88,9 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
             let y0 = j * BLOCK;
             let x1 = (x0 + BLOCK).min(w);
             let y1 = (y0 + BLOCK).min(h);
-            let origin_stack = cam.single_origin().then(|| tracer.containing_interiors(scene.camera.location));
+            let origin_stack = cam
+                .single_origin()
+                .then(|| tracer.containing_interiors(scene.camera.location));
             let mut px = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
             for y in y0..y1 {
                 for x in x0..x1 {
@@ -102,7 +104,11 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
             (px, tracer.stats)
         })
         .collect();
-    let mut image = Image { width: w, height: h, pixels: vec![Pixel::default(); (w * h) as usize] };
+    let mut image = Image {
+        width: w,
+        height: h,
+        pixels: vec![Pixel::default(); (w * h) as usize],
+    };
     let mut stats = RayStats::default();
     for (&(i, j), (px, s)) in blocks.iter().zip(&results) {
         stats.add(s);

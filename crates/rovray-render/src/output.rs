@@ -71,9 +71,18 @@ impl Encoding {
     /// The encoding POV-Ray 3.7 uses for a scene.
     pub fn for_scene(assumed_gamma: Option<f32>, version: LanguageVersion, file_gamma: Curve) -> Self {
         match assumed_gamma {
-            Some(g) => Encoding { working: Curve::power(g), file: Some(file_gamma) },
-            None if version.has(Behaviour::ImpliedAssumedGamma) => Encoding { working: Curve::Neutral, file: Some(file_gamma) },
-            None => Encoding { working: Curve::Neutral, file: None },
+            Some(g) => Encoding {
+                working: Curve::power(g),
+                file: Some(file_gamma),
+            },
+            None if version.has(Behaviour::ImpliedAssumedGamma) => Encoding {
+                working: Curve::Neutral,
+                file: Some(file_gamma),
+            },
+            None => Encoding {
+                working: Curve::Neutral,
+                file: None,
+            },
         }
     }
 
@@ -147,13 +156,29 @@ pub fn write(img: &Image, path: &Path, format: Format, enc: &Encoding, alpha: bo
             let bits = if bits > 8 { 16 } else { 8 };
             let s = samples(img, enc, alpha, bits);
             let (w, h) = (img.width, img.height);
-            let fmt = if format == Format::Png { image::ImageFormat::Png } else { image::ImageFormat::Pnm };
+            let fmt = if format == Format::Png {
+                image::ImageFormat::Png
+            } else {
+                image::ImageFormat::Pnm
+            };
             let alpha = alpha && format == Format::Png;
             let result = match (bits, alpha) {
-                (8, false) => image::RgbImage::from_raw(w, h, s.iter().map(|&v| v as u8).collect()).map(|i| i.save_with_format(path, fmt)),
-                (8, true) => image::RgbaImage::from_raw(w, h, s.iter().map(|&v| v as u8).collect()).map(|i| i.save_with_format(path, fmt)),
-                (_, false) => image::ImageBuffer::<image::Rgb<u16>, Vec<u16>>::from_raw(w, h, s.iter().map(|&v| v as u16).collect()).map(|i| i.save_with_format(path, fmt)),
-                (_, true) => image::ImageBuffer::<image::Rgba<u16>, Vec<u16>>::from_raw(w, h, s.iter().map(|&v| v as u16).collect()).map(|i| i.save_with_format(path, fmt)),
+                (8, false) => image::RgbImage::from_raw(w, h, s.iter().map(|&v| v as u8).collect())
+                    .map(|i| i.save_with_format(path, fmt)),
+                (8, true) => image::RgbaImage::from_raw(w, h, s.iter().map(|&v| v as u8).collect())
+                    .map(|i| i.save_with_format(path, fmt)),
+                (_, false) => image::ImageBuffer::<image::Rgb<u16>, Vec<u16>>::from_raw(
+                    w,
+                    h,
+                    s.iter().map(|&v| v as u16).collect(),
+                )
+                .map(|i| i.save_with_format(path, fmt)),
+                (_, true) => image::ImageBuffer::<image::Rgba<u16>, Vec<u16>>::from_raw(
+                    w,
+                    h,
+                    s.iter().map(|&v| v as u16).collect(),
+                )
+                .map(|i| i.save_with_format(path, fmt)),
             };
             match result {
                 Some(Ok(())) => Ok(()),
@@ -192,8 +217,25 @@ mod tests {
 
     #[test]
     fn srgb_bytes_match_povray() {
-        let enc = Encoding { working: Curve::Neutral, file: Some(Curve::Srgb) };
-        let cases = [(0.0, 0), (0.001, 3), (0.002, 7), (0.0031308, 10), (0.01, 25), (0.05, 63), (0.1, 89), (0.2, 124), (0.21404, 127), (0.5, 188), (0.9, 243), (1.0, 255), (1.5, 255)];
+        let enc = Encoding {
+            working: Curve::Neutral,
+            file: Some(Curve::Srgb),
+        };
+        let cases = [
+            (0.0, 0),
+            (0.001, 3),
+            (0.002, 7),
+            (0.0031308, 10),
+            (0.01, 25),
+            (0.05, 63),
+            (0.1, 89),
+            (0.2, 124),
+            (0.21404, 127),
+            (0.5, 188),
+            (0.9, 243),
+            (1.0, 255),
+            (1.5, 255),
+        ];
         for (v, b) in cases {
             assert_eq!(byte(v, &enc), b, "value {v}");
         }
@@ -205,7 +247,10 @@ mod tests {
     #[test]
     fn version_decides_the_gamma_mode() {
         let legacy = LanguageVersion::default();
-        let v37 = LanguageVersion { number: 370, explicit: true };
+        let v37 = LanguageVersion {
+            number: 370,
+            explicit: true,
+        };
         assert_eq!(byte(0.5, &Encoding::for_scene(None, legacy, Curve::Srgb)), 128);
         assert_eq!(byte(0.5, &Encoding::for_scene(None, v37, Curve::Srgb)), 188);
         assert_eq!(byte(0.5, &Encoding::for_scene(Some(1.0), legacy, Curve::Srgb)), 188);
@@ -214,7 +259,10 @@ mod tests {
 
     #[test]
     fn file_gamma_power_laws() {
-        let v37 = LanguageVersion { number: 370, explicit: true };
+        let v37 = LanguageVersion {
+            number: 370,
+            explicit: true,
+        };
         assert_eq!(byte(0.5, &Encoding::for_scene(Some(1.0), v37, Curve::power(1.0))), 128);
         assert_eq!(byte(0.5, &Encoding::for_scene(Some(1.0), v37, Curve::power(2.2))), 186);
         assert_eq!(byte(0.5, &Encoding::for_scene(Some(1.0), v37, Curve::power(1.8))), 174);

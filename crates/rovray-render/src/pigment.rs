@@ -123,7 +123,12 @@ mod tests {
     use super::*;
 
     fn map(entries: &[(f32, f32)]) -> BlendMap<Rgbft> {
-        BlendMap { entries: entries.iter().map(|&(v, r)| (v, Rgbft::new(r, 0.0, 0.0, 0.0, 0.0))).collect() }
+        BlendMap {
+            entries: entries
+                .iter()
+                .map(|&(v, r)| (v, Rgbft::new(r, 0.0, 0.0, 0.0, 0.0)))
+                .collect(),
+        }
     }
 
     #[test]

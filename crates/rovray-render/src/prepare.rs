@@ -27,7 +27,7 @@ pub struct Leaf {
     /// Geometry.
     pub prim: Primitive,
     /// Local → world, when the primitive did not absorb it.
-    pub transform: Option<Transform>,
+    pub transform: Option<Box<Transform>>,
     /// Inside and outside swapped.
     pub inverse: bool,
     /// Index into [`PreparedScene::materials`].
@@ -115,7 +115,7 @@ impl Builder {
                 });
                 Some(Node::Leaf(Leaf {
                     prim,
-                    transform: o.transform,
+                    transform: o.transform.map(Box::new),
                     inverse: o.flags.inverse,
                     material: self.materials.len() as u32 - 1,
                 }))
@@ -131,7 +131,7 @@ pub fn node_bounds(n: &Node) -> Option<(DVec3, DVec3)> {
             if l.inverse {
                 return None;
             }
-            l.prim.bounds(l.transform.as_ref())
+            l.prim.bounds(l.transform.as_deref())
         }
         Node::Csg { op, children } => {
             let mut acc: Option<(DVec3, DVec3)> = None;

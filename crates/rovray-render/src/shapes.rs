@@ -87,7 +87,10 @@ impl Primitive {
                 }
                 let t = -(normal.dot(o) - distance) / nd;
                 if (DEPTH_TOLERANCE..=MAX_DISTANCE).contains(&t) {
-                    out.push(PrimHit { t, normal: world_normal(normal, transform) });
+                    out.push(PrimHit {
+                        t,
+                        normal: world_normal(normal, transform),
+                    });
                 }
             }
         }
@@ -179,7 +182,10 @@ fn sphere_hits(ray: &Ray, transform: Option<&Transform>, centre: DVec3, radius: 
         if t > DEPTH_TOLERANCE && t < MAX_DISTANCE {
             let lp = o + d * local_t;
             let n = (lp - centre) / radius;
-            out.push(PrimHit { t, normal: world_normal(n, transform) });
+            out.push(PrimHit {
+                t,
+                normal: world_normal(n, transform),
+            });
         }
     }
 }
@@ -192,7 +198,7 @@ fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out:
     let mut smax = Side::MinX;
     let tol = DEPTH_TOLERANCE;
     // X slab.
-    if d.x < -EPSILON || d.x > EPSILON {
+    if !(-EPSILON..=EPSILON).contains(&d.x) {
         let (near, far, snear, sfar) = if d.x < 0.0 {
             (c2.x, c1.x, Side::MaxX, Side::MinX)
         } else {
@@ -221,9 +227,17 @@ fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out:
     for axis in 1..3 {
         let (dp, pp, lo, hi) = (d[axis], p[axis], c1[axis], c2[axis]);
         let dominant = if axis == 1 { d.x.abs() } else { d.x.abs().max(d.y.abs()) };
-        let (s_lo, s_hi) = if axis == 1 { (Side::MinY, Side::MaxY) } else { (Side::MinZ, Side::MaxZ) };
-        if dp < -EPSILON || dp > EPSILON {
-            let (near, far, snear, sfar) = if dp < 0.0 { (hi, lo, s_hi, s_lo) } else { (lo, hi, s_lo, s_hi) };
+        let (s_lo, s_hi) = if axis == 1 {
+            (Side::MinY, Side::MaxY)
+        } else {
+            (Side::MinZ, Side::MaxZ)
+        };
+        if !(-EPSILON..=EPSILON).contains(&dp) {
+            let (near, far, snear, sfar) = if dp < 0.0 {
+                (hi, lo, s_hi, s_lo)
+            } else {
+                (lo, hi, s_lo, s_hi)
+            };
             let t = (far - pp) / dp;
             if t < tmin {
                 return;
@@ -252,9 +266,15 @@ fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out:
         return;
     }
     if tmin > tol {
-        out.push(PrimHit { t: tmin, normal: world_normal(smin.normal(), transform) });
+        out.push(PrimHit {
+            t: tmin,
+            normal: world_normal(smin.normal(), transform),
+        });
     }
-    out.push(PrimHit { t: tmax, normal: world_normal(smax.normal(), transform) });
+    out.push(PrimHit {
+        t: tmax,
+        normal: world_normal(smax.normal(), transform),
+    });
 }
 
 #[cfg(test)]
@@ -269,7 +289,10 @@ mod tests {
 
     #[test]
     fn sphere_roots_and_inside() {
-        let s = Primitive::Sphere { centre: DVec3::ZERO, radius: 1.0 };
+        let s = Primitive::Sphere {
+            centre: DVec3::ZERO,
+            radius: 1.0,
+        };
         let r = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
         assert_eq!(hits(&s, r, None), vec![4.0, 6.0]);
         let inside = Ray::new(DVec3::ZERO, DVec3::Z);
@@ -280,7 +303,10 @@ mod tests {
 
     #[test]
     fn transformed_sphere_distances_are_world_distances() {
-        let s = Primitive::Sphere { centre: DVec3::ZERO, radius: 1.0 };
+        let s = Primitive::Sphere {
+            centre: DVec3::ZERO,
+            radius: 1.0,
+        };
         let t = Transform::scaling(DVec3::new(2.0, 1.0, 1.0));
         let r = Ray::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
         let h = hits(&s, r, Some(&t));
@@ -289,7 +315,10 @@ mod tests {
 
     #[test]
     fn box_entry_and_exit() {
-        let b = Primitive::Box { min: DVec3::splat(-1.0), max: DVec3::splat(1.0) };
+        let b = Primitive::Box {
+            min: DVec3::splat(-1.0),
+            max: DVec3::splat(1.0),
+        };
         let r = Ray::new(DVec3::new(0.0, 0.0, -5.0), DVec3::Z);
         assert_eq!(hits(&b, r, None), vec![4.0, 6.0]);
         let mut out = Vec::new();
@@ -302,7 +331,10 @@ mod tests {
     #[test]
     fn plane_distance_is_not_divided_by_normal_length() {
         let n = DVec3::new(0.0, 2.0, -2.0).normalize();
-        let p = Primitive::Plane { normal: n, distance: 1.0 };
+        let p = Primitive::Plane {
+            normal: n,
+            distance: 1.0,
+        };
         let r = Ray::new(DVec3::ZERO, -DVec3::Z);
         let h = hits(&p, r, None);
         assert!((h[0] - 2f64.sqrt()).abs() < 1e-12);

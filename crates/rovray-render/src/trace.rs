@@ -107,12 +107,21 @@ impl<'a> Tracer<'a> {
         let sky = if scene.version.has(Behaviour::ModernSky) {
             if alpha {
                 let fil = bg.transmittance();
-                TraceColour { rgb: bg.rgb() * (1.0 - bg.f - bg.t), t: fil.grey().abs().min(1.0) }
+                TraceColour {
+                    rgb: bg.rgb() * (1.0 - bg.f - bg.t),
+                    t: fil.grey().abs().min(1.0),
+                }
             } else {
-                TraceColour { rgb: bg.rgb() * (1.0 - bg.t), t: 0.0 }
+                TraceColour {
+                    rgb: bg.rgb() * (1.0 - bg.t),
+                    t: 0.0,
+                }
             }
         } else if alpha {
-            TraceColour { rgb: Rgb::BLACK, t: 1.0 }
+            TraceColour {
+                rgb: Rgb::BLACK,
+                t: 1.0,
+            }
         } else {
             TraceColour { rgb: bg.rgb(), t: 0.0 }
         };
@@ -152,20 +161,43 @@ impl<'a> Tracer<'a> {
     /// ray leaves. The level check applies to every ray; a continued ray
     /// (straight through a surface with relative ior 1) does not raise the
     /// level of the surface it reaches.
-    fn trace(&mut self, ray: &Ray, kind: RayKind, level: u32, weight: f32, stack: &InteriorStack, continued: bool) -> TraceColour {
+    fn trace(
+        &mut self,
+        ray: &Ray,
+        kind: RayKind,
+        level: u32,
+        weight: f32,
+        stack: &InteriorStack,
+        continued: bool,
+    ) -> TraceColour {
         let settings = &self.scene.settings;
         if level >= settings.max_trace_level || weight < settings.adc_bailout {
             return TraceColour::default();
         }
         let level = if continued { level } else { level + 1 };
-        match closest_hit(self.prepared, ray, kind, MIN_ISECT_DEPTH, f64::INFINITY, &mut self.scratch) {
+        match closest_hit(
+            self.prepared,
+            ray,
+            kind,
+            MIN_ISECT_DEPTH,
+            f64::INFINITY,
+            &mut self.scratch,
+        ) {
             Some(hit) => self.surface_colour(ray, kind, &hit, level, weight, stack),
             None => self.sky,
         }
     }
 
     /// The colour of a hit surface; `level` is its trace level.
-    fn surface_colour(&mut self, ray: &Ray, kind: RayKind, hit: &Hit, level: u32, weight: f32, stack: &InteriorStack) -> TraceColour {
+    fn surface_colour(
+        &mut self,
+        ray: &Ray,
+        kind: RayKind,
+        hit: &Hit,
+        level: u32,
+        weight: f32,
+        stack: &InteriorStack,
+    ) -> TraceColour {
         let prepared = self.prepared;
         let settings = &self.scene.settings;
         let d = ray.direction;
@@ -197,7 +229,12 @@ impl<'a> Tracer<'a> {
             let w = weight * trans;
             let (amount, r_weight) = self.reflectivity(f, cos_i, c.rgb(), mat.interior, stack, w);
             if f.reflects() || f.fresnel {
-                reflections[i] = Some(PendingReflection { weight: r_weight, normal: n, amount, exponent: f.reflection_exponent });
+                reflections[i] = Some(PendingReflection {
+                    weight: r_weight,
+                    normal: n,
+                    amount,
+                    exponent: f.reflection_exponent,
+                });
             }
             let att = opacity(c, self.modern_opacity);
             let mut local = c.rgb() * f.ambient * settings.ambient_light * att + c.rgb() * f.emission * att;
@@ -244,7 +281,15 @@ impl<'a> Tracer<'a> {
     }
 
     /// Reflection amount of a layer and the weight of its reflected ray.
-    fn reflectivity(&self, f: &Finish, cos_i: f64, pigment: Rgb, interior: usize, stack: &InteriorStack, w: f32) -> (Rgb, f32) {
+    fn reflectivity(
+        &self,
+        f: &Finish,
+        cos_i: f64,
+        pigment: Rgb,
+        interior: usize,
+        stack: &InteriorStack,
+        w: f32,
+    ) -> (Rgb, f32) {
         let (min, max) = (f.reflection_min, f.reflection_max);
         let mut r;
         let weight;
@@ -264,7 +309,11 @@ impl<'a> Tracer<'a> {
             weight = w * r.max_channel();
         } else {
             let x = 1.0 - cos_i;
-            let ff = if f.reflection_falloff == 1.0 { x } else { x.powf(f.reflection_falloff as f64) } as f32;
+            let ff = if f.reflection_falloff == 1.0 {
+                x
+            } else {
+                x.powf(f.reflection_falloff as f64)
+            } as f32;
             r = if ff.abs() < 1e-10 {
                 min
             } else if (ff - 1.0).abs() < 1e-10 {
@@ -294,11 +343,25 @@ impl<'a> Tracer<'a> {
         }
     }
 
-    fn reflect(&mut self, ray: &Ray, p: DVec3, nl: DVec3, raw: DVec3, level: u32, weight: f32, stack: &InteriorStack) -> Rgb {
+    #[allow(clippy::too_many_arguments)]
+    fn reflect(
+        &mut self,
+        ray: &Ray,
+        p: DVec3,
+        nl: DVec3,
+        raw: DVec3,
+        level: u32,
+        weight: f32,
+        stack: &InteriorStack,
+    ) -> Rgb {
         let d = ray.direction;
         let mut r = d - nl * (2.0 * d.dot(nl));
         if r.dot(raw) < 0.0 {
-            r = if r.dot(nl) < 0.0 { d - raw * (2.0 * d.dot(raw)) } else { r - raw * (2.0 * r.dot(raw)) };
+            r = if r.dot(nl) < 0.0 {
+                d - raw * (2.0 * d.dot(raw))
+            } else {
+                r - raw * (2.0 * r.dot(raw))
+            };
         }
         let refl = Ray::new(p, r.normalize());
         self.stats.reflected += 1;
@@ -308,7 +371,18 @@ impl<'a> Tracer<'a> {
     /// Transmission through the surface: the traced colour, whether total
     /// internal reflection happened, and the interior fade factor.
     #[allow(clippy::too_many_arguments)]
-    fn transmit(&mut self, ray: &Ray, kind: RayKind, hit: &Hit, p: DVec3, n: DVec3, level: u32, weight: f32, stack: &InteriorStack, top_finish: &Finish) -> (TraceColour, bool, Rgb) {
+    fn transmit(
+        &mut self,
+        ray: &Ray,
+        kind: RayKind,
+        hit: &Hit,
+        p: DVec3,
+        n: DVec3,
+        level: u32,
+        weight: f32,
+        stack: &InteriorStack,
+        top_finish: &Finish,
+    ) -> (TraceColour, bool, Rgb) {
         let iors = &self.prepared.interiors;
         let mat = &self.prepared.materials[hit.material as usize];
         let id = mat.interior;
@@ -356,7 +430,18 @@ impl<'a> Tracer<'a> {
     }
 
     #[allow(clippy::too_many_arguments)]
-    fn light_contribution(&mut self, light: &LightSource, f: &Finish, c: Rgb, att: f32, p: DVec3, n: DVec3, d: DVec3, double_illuminate: bool, stack: &InteriorStack) -> Rgb {
+    fn light_contribution(
+        &mut self,
+        light: &LightSource,
+        f: &Finish,
+        c: Rgb,
+        att: f32,
+        p: DVec3,
+        n: DVec3,
+        d: DVec3,
+        double_illuminate: bool,
+        stack: &InteriorStack,
+    ) -> Rgb {
         let lvec = light.position - p;
         let dist = lvec.length();
         let l = lvec / dist;
@@ -383,7 +468,11 @@ impl<'a> Tracer<'a> {
         let kd = if backside { f.diffuse_back } else { f.diffuse };
         if kd > 0.0 {
             let ca = cos.abs();
-            let i = if f.brilliance == 1.0 { ca } else { ca.powf(f.brilliance as f64) };
+            let i = if f.brilliance == 1.0 {
+                ca
+            } else {
+                ca.powf(f.brilliance as f64)
+            };
             let k = i * (kd as f64 * att as f64);
             sum += c * (k as f32) * lc;
         }
@@ -392,7 +481,11 @@ impl<'a> Tracer<'a> {
                 let r = d - n * (2.0 * d.dot(n));
                 let cr = r.dot(l);
                 if cr > 0.0 {
-                    let i = if f.phong_size < 60.0 || cr > 0.0008 { f.phong as f64 * cr.powf(f.phong_size as f64) } else { 0.0 };
+                    let i = if f.phong_size < 60.0 || cr > 0.0008 {
+                        f.phong as f64 * cr.powf(f.phong_size as f64)
+                    } else {
+                        0.0
+                    };
                     sum += metallic_tint(lc, f.metallic, c, cos) * i as f32;
                 }
             }
@@ -422,7 +515,14 @@ impl<'a> Tracer<'a> {
         loop {
             let ray = Ray::new(origin, l);
             self.stats.shadow += 1;
-            let Some(hit) = closest_hit(prepared, &ray, RayKind::Shadow, SHADOW_TOLERANCE, remaining - SHADOW_TOLERANCE, &mut self.scratch) else {
+            let Some(hit) = closest_hit(
+                prepared,
+                &ray,
+                RayKind::Shadow,
+                SHADOW_TOLERANCE,
+                remaining - SHADOW_TOLERANCE,
+                &mut self.scratch,
+            ) else {
                 return colour;
             };
             let mat = &prepared.materials[hit.material as usize];
@@ -470,7 +570,7 @@ fn interior_fade(i: &rovray_scene::Interior, t: f64) -> Rgb {
         return Rgb::WHITE;
     }
     let fc = i.fade_colour;
-    let fade = if i.fade_power >= 1000.0 {
+    if i.fade_power >= 1000.0 {
         let k = t / i.fade_distance as f64;
         Rgb::new(
             (-(1.0 - fc.r as f64) * k).exp() as f32,
@@ -480,6 +580,5 @@ fn interior_fade(i: &rovray_scene::Interior, t: f64) -> Rgb {
     } else {
         let k = (1.0 + (t / i.fade_distance as f64).powf(i.fade_power as f64)) as f32;
         fc + (Rgb::WHITE - fc) / k
-    };
-    fade
+    }
 }

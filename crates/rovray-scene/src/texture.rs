@@ -49,9 +49,7 @@ impl Pigment {
         match self {
             Pigment::Solid(c) => !c.is_opaque(),
             Pigment::Colours { map, .. } => map.entries.iter().any(|(_, c)| !c.is_opaque()),
-            Pigment::Pigments { map, .. } => {
-                map.entries.iter().any(|(_, p)| p.may_be_transparent())
-            }
+            Pigment::Pigments { map, .. } => map.entries.iter().any(|(_, p)| p.may_be_transparent()),
         }
     }
 }

@@ -204,8 +204,7 @@ mod tests {
 
     #[test]
     fn pov_matrix_rows_are_read_in_order() {
-        let t = Transform::from_pov_matrix([0., 1., 0., -1., 0., 0., 0., 0., 1., 0., 0.5, 0.])
-            .unwrap();
+        let t = Transform::from_pov_matrix([0., 1., 0., -1., 0., 0., 0., 0., 1., 0., 0.5, 0.]).unwrap();
         assert!(close(t.point(DVec3::X), DVec3::new(0.0, 1.5, 0.0)));
     }
 

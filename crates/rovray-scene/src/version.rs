@@ -110,12 +110,21 @@ mod tests {
 
     #[test]
     fn explicit_versions_decide_both_bases() {
-        let v37 = LanguageVersion { number: 370, explicit: true };
+        let v37 = LanguageVersion {
+            number: 370,
+            explicit: true,
+        };
         assert!(v37.has(Behaviour::ModernOpacity));
-        let v36 = LanguageVersion { number: 360, explicit: true };
+        let v36 = LanguageVersion {
+            number: 360,
+            explicit: true,
+        };
         assert!(!v36.has(Behaviour::ModernOpacity));
         assert!(v36.has(Behaviour::DeclareSemicolonRequired));
-        let v31 = LanguageVersion { number: 310, explicit: true };
+        let v31 = LanguageVersion {
+            number: 310,
+            explicit: true,
+        };
         assert!(!v31.has(Behaviour::NoiseGenerator2));
     }
 }

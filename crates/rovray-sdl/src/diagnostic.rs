@@ -98,7 +98,8 @@ impl Diagnostic {
             Kind::Warning => Severity::Warning,
         };
         let name = match self.kind {
-            Kind::Error | Kind::Unsupported => "error",
+            Kind::Error => "error",
+            Kind::Unsupported => "unsupported",
             Kind::Warning => "warning",
         };
         let mut labels = vec![Label::primary(self.span.file.0 as usize, range(self.span))];

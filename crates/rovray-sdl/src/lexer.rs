@@ -154,11 +154,7 @@ fn mantissa(i: &str) -> IResult<&str, &str> {
 
 /// Exponent with the digits POV-Ray accepts; `e` or `e+` alone count as 0.
 fn exponent(i: &str) -> IResult<&str, (&str, &str)> {
-    preceded(
-        one_of("eE"),
-        pair(recognize(opt(one_of("+-"))), digit0),
-    )
-    .parse(i)
+    preceded(one_of("eE"), pair(recognize(opt(one_of("+-"))), digit0)).parse(i)
 }
 
 fn punct(i: &str) -> IResult<&str, Punct> {
@@ -379,10 +375,19 @@ mod tests {
     #[test]
     fn numbers_follow_povray_rules() {
         use TokenKind::*;
-        assert_eq!(kinds("1. .5 007 2.e3 1E-3 1e 1e+"), vec![
-            Number(1.0), Number(0.5), Number(7.0), Number(2000.0), Number(0.001),
-            Number(1.0), Number(1.0), Eof
-        ]);
+        assert_eq!(
+            kinds("1. .5 007 2.e3 1E-3 1e 1e+"),
+            vec![
+                Number(1.0),
+                Number(0.5),
+                Number(7.0),
+                Number(2000.0),
+                Number(0.001),
+                Number(1.0),
+                Number(1.0),
+                Eof
+            ]
+        );
         let mut i = Interner::default();
         let err = lex("1.5.2", &mut i).err().unwrap();
         assert_eq!(err.message, "Unexpected additional '.' in floating-point number");
@@ -399,7 +404,10 @@ mod tests {
 
     #[test]
     fn block_comments_nest() {
-        assert_eq!(kinds("/* a /* b */ c */ 1"), vec![TokenKind::Number(1.0), TokenKind::Eof]);
+        assert_eq!(
+            kinds("/* a /* b */ c */ 1"),
+            vec![TokenKind::Number(1.0), TokenKind::Eof]
+        );
         let mut i = Interner::default();
         assert!(lex("/* a /* b */", &mut i).is_err());
     }

@@ -27,7 +27,9 @@ use std::path::Path;
 /// Parses a scene file.
 pub fn parse_file(path: &Path, options: ParseOptions) -> ParseOutcome {
     let name = path.display().to_string();
-    Parser::new(options).echo_debug(true).parse_file(path.to_path_buf(), name)
+    Parser::new(options)
+        .echo_debug(true)
+        .parse_file(path.to_path_buf(), name)
 }
 
 /// Parses scene text (for tests and tools); `#debug` output is only collected.

@@ -56,7 +56,10 @@ fn lower(
             let inherited = Inherited {
                 texture: o.texture.clone(),
                 interior: o.interior.clone(),
-                flags: ObjectFlags { inverse: false, ..o.flags },
+                flags: ObjectFlags {
+                    inverse: false,
+                    ..o.flags
+                },
             };
             let children = std::mem::take(&mut csg.children);
             let had_children = !children.is_empty();

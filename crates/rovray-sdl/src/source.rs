@@ -23,13 +23,7 @@ pub struct SourceFile {
 
 impl SourceFile {
     /// A file from its text and lexed tokens.
-    pub fn new(
-        name: String,
-        path: PathBuf,
-        text: String,
-        tokens: Vec<Token>,
-        strings: Vec<String>,
-    ) -> Self {
+    pub fn new(name: String, path: PathBuf, text: String, tokens: Vec<Token>, strings: Vec<String>) -> Self {
         let mut line_starts = vec![0u32];
         line_starts.extend(
             text.bytes()
@@ -50,10 +44,7 @@ impl SourceFile {
     /// Byte range of a 0-based line, including its line break.
     pub fn line_range(&self, line: usize) -> Option<std::ops::Range<usize>> {
         let start = *self.line_starts.get(line)? as usize;
-        let end = self
-            .line_starts
-            .get(line + 1)
-            .map_or(self.text.len(), |&e| e as usize);
+        let end = self.line_starts.get(line + 1).map_or(self.text.len(), |&e| e as usize);
         Some(start..end)
     }
 

@@ -67,8 +67,14 @@ impl Scopes {
 
     /// The place the innermost visible binding of `sym` refers to.
     pub fn find(&self, sym: Sym) -> Option<Place> {
-        let scope = (0..self.tables.len()).rev().find(|&i| self.tables[i].contains_key(&sym))?;
-        Some(self.resolve(Place { scope, sym, index: None }))
+        let scope = (0..self.tables.len())
+            .rev()
+            .find(|&i| self.tables[i].contains_key(&sym))?;
+        Some(self.resolve(Place {
+            scope,
+            sym,
+            index: None,
+        }))
     }
 
     fn resolve(&self, mut place: Place) -> Place {
@@ -130,7 +136,11 @@ impl Scopes {
 
     /// `#declare`: overwrites the innermost visible binding, else creates a global.
     pub fn declare(&mut self, sym: Sym, value: Value) -> Result<(), AssignError> {
-        let place = self.find(sym).unwrap_or(Place { scope: 0, sym, index: None });
+        let place = self.find(sym).unwrap_or(Place {
+            scope: 0,
+            sym,
+            index: None,
+        });
         self.set(&place, value)
     }
 
@@ -138,9 +148,17 @@ impl Scopes {
     pub fn local(&mut self, sym: Sym, value: Value) -> Result<(), AssignError> {
         let top = self.tables.len() - 1;
         let place = if self.tables[top].contains_key(&sym) {
-            self.resolve(Place { scope: top, sym, index: None })
+            self.resolve(Place {
+                scope: top,
+                sym,
+                index: None,
+            })
         } else {
-            Place { scope: top, sym, index: None }
+            Place {
+                scope: top,
+                sym,
+                index: None,
+            }
         };
         self.set(&place, value)
     }

@@ -3,9 +3,7 @@
 //! `Rc` and copied only when modified.
 
 use crate::intern::Sym;
-use rovray_scene::{
-    BlendMap, Camera, Finish, FileId, Interior, Object, Pigment, Rgbft, Span, Texture, Transform,
-};
+use rovray_scene::{BlendMap, Camera, FileId, Finish, Interior, Object, Pigment, Rgbft, Span, Texture, Transform};
 use std::rc::Rc;
 
 /// A number: a float (`n == 1`), or a vector of 2–5 components (5 is a colour).
@@ -20,7 +18,10 @@ pub struct Num {
 impl Num {
     /// A float.
     pub fn float(x: f64) -> Self {
-        Num { n: 1, v: [x, 0.0, 0.0, 0.0, 0.0] }
+        Num {
+            n: 1,
+            v: [x, 0.0, 0.0, 0.0, 0.0],
+        }
     }
 
     /// A vector from components.

@@ -39,7 +39,10 @@ fn precedence_and_associativity() {
 #[test]
 fn vectors_promote() {
     assert_eq!(debug("#declare V = <1,2> + 1; #debug vstr(2, V, \",\", 0, 0)"), "2,3");
-    assert_eq!(debug("#declare V = <1,2,3> + <1,2>; #debug vstr(3, V, \",\", 0, 0)"), "2,4,3");
+    assert_eq!(
+        debug("#declare V = <1,2,3> + <1,2>; #debug vstr(3, V, \",\", 0, 0)"),
+        "2,4,3"
+    );
     assert_eq!(debug("#declare V = <1 -2 3>; #debug str(V.y, 0, 0)"), "3");
     assert_eq!(show("<1,2,3>.y"), "2.000000");
     assert_eq!(show("-<1,2,3>.x"), "-1.000000");
@@ -47,8 +50,14 @@ fn vectors_promote() {
 
 #[test]
 fn colour_identifiers_are_five_vectors_in_f32() {
-    assert_eq!(debug("#declare C = rgb <1,0,0>; #declare D = C + 1; #debug vstr(5, D, \",\", 0, 0)"), "2,1,1,1,1");
-    assert_eq!(debug("#declare C = rgb 0.1; #debug str(C.red, 0, 12)"), "0.100000001490");
+    assert_eq!(
+        debug("#declare C = rgb <1,0,0>; #declare D = C + 1; #debug vstr(5, D, \",\", 0, 0)"),
+        "2,1,1,1,1"
+    );
+    assert_eq!(
+        debug("#declare C = rgb 0.1; #debug str(C.red, 0, 12)"),
+        "0.100000001490"
+    );
     assert_eq!(debug("#declare C = color 0.3; #debug str(C.transmit, 0, 1)"), "0.3");
 }
 
@@ -72,8 +81,10 @@ fn builtin_functions() {
 
 #[test]
 fn rand_matches_povray_sequence() {
-    assert_eq!(debug("#declare S = seed(0); #debug str(rand(S), 0, 12) #debug \" \" #debug str(rand(S), 0, 12)"),
-        "0.000002874294 0.466563684509");
+    assert_eq!(
+        debug("#declare S = seed(0); #debug str(rand(S), 0, 12) #debug \" \" #debug str(rand(S), 0, 12)"),
+        "0.000002874294 0.466563684509"
+    );
 }
 
 #[test]
@@ -89,35 +100,68 @@ fn strings() {
 
 #[test]
 fn conditionals_and_loops() {
-    assert_eq!(debug("#declare I = 0; #while (I < 3) #debug str(I,0,0) #declare I = I + 1; #end"), "012");
+    assert_eq!(
+        debug("#declare I = 0; #while (I < 3) #debug str(I,0,0) #declare I = I + 1; #end"),
+        "012"
+    );
     assert_eq!(debug("#for (K, 0, 1, 0.1) #debug \"x\" #end"), "xxxxxxxxxxx");
     assert_eq!(debug("#for (J, 1, 2, 0.5) #end #debug str(J, 0, 1)"), "2.5");
     assert_eq!(debug("#if (0) a #elseif (1) #debug \"b\" #else c #end"), "b");
     assert_eq!(debug("#ifdef (Nope) #debug \"x\" #else #debug \"y\" #end"), "y");
-    assert_eq!(debug("#declare A = 1; #ifndef (A) #debug \"x\" #end #ifdef (A) #debug \"z\" #end"), "z");
-    assert_eq!(debug("#declare I=0; #while (1) #declare I=I+1; #if (I = 3) #break #end #end #debug str(I,0,0)"), "3");
+    assert_eq!(
+        debug("#declare A = 1; #ifndef (A) #debug \"x\" #end #ifdef (A) #debug \"z\" #end"),
+        "z"
+    );
+    assert_eq!(
+        debug("#declare I=0; #while (1) #declare I=I+1; #if (I = 3) #break #end #end #debug str(I,0,0)"),
+        "3"
+    );
 }
 
 #[test]
 fn switch_falls_through() {
     let src = "#switch (2) #case (1) #debug \"1\" #case (2) #debug \"2\" #case (3) #debug \"3\" #break #case (4) #debug \"4\" #end";
     assert_eq!(debug(src), "23");
-    assert_eq!(debug("#switch (5) #range (1, 4) #debug \"a\" #else #debug \"b\" #end"), "b");
-    assert_eq!(debug("#switch (2.5) #range (1, 4) #debug \"a\" #break #else #debug \"b\" #end"), "a");
+    assert_eq!(
+        debug("#switch (5) #range (1, 4) #debug \"a\" #else #debug \"b\" #end"),
+        "b"
+    );
+    assert_eq!(
+        debug("#switch (2.5) #range (1, 4) #debug \"a\" #break #else #debug \"b\" #end"),
+        "a"
+    );
 }
 
 #[test]
 fn macros_expand_in_place_and_pass_identifiers_by_reference() {
-    assert_eq!(debug("#macro Twice(X) (X*2) #end #declare R = Twice(3) + 1; #debug str(R,0,0)"), "7");
-    assert_eq!(debug("#macro M() 1 + 2 #end #declare R = 10 - M(); #debug str(R,0,0)"), "11");
-    assert_eq!(debug("#macro Inc(A) #declare A = A + 1; #end #declare V = 1; Inc(V) #debug str(V,0,0)"), "2");
-    assert_eq!(debug("#macro Inc(A) #local A = A + 1; #end #declare V = 1; Inc(V) #debug str(V,0,0)"), "2");
+    assert_eq!(
+        debug("#macro Twice(X) (X*2) #end #declare R = Twice(3) + 1; #debug str(R,0,0)"),
+        "7"
+    );
+    assert_eq!(
+        debug("#macro M() 1 + 2 #end #declare R = 10 - M(); #debug str(R,0,0)"),
+        "11"
+    );
+    assert_eq!(
+        debug("#macro Inc(A) #declare A = A + 1; #end #declare V = 1; Inc(V) #debug str(V,0,0)"),
+        "2"
+    );
+    assert_eq!(
+        debug("#macro Inc(A) #local A = A + 1; #end #declare V = 1; Inc(V) #debug str(V,0,0)"),
+        "2"
+    );
     assert_eq!(
         debug("#macro Swap(P, Q) #local T = P; #declare P = Q; #declare Q = T; #end #declare A = 1; #declare B = 2; Swap(A, B) #debug concat(str(A,0,0), str(B,0,0))"),
         "21"
     );
-    assert_eq!(debug("#macro Ret3() #local V = <1,2,3>; V #end #declare W = Ret3(); #debug str(W.z,0,0)"), "3");
-    assert_eq!(debug("#macro Sel(N) #if (N > 0) 10 #else 20 #end #end #declare S = <Sel(1), Sel(0), 0>; #debug str(S.y,0,0)"), "20");
+    assert_eq!(
+        debug("#macro Ret3() #local V = <1,2,3>; V #end #declare W = Ret3(); #debug str(W.z,0,0)"),
+        "3"
+    );
+    assert_eq!(
+        debug("#macro Sel(N) #if (N > 0) 10 #else 20 #end #end #declare S = <Sel(1), Sel(0), 0>; #debug str(S.y,0,0)"),
+        "20"
+    );
 }
 
 #[test]
@@ -136,19 +180,39 @@ fn declare_writes_a_callers_local() {
 
 #[test]
 fn arrays() {
-    assert_eq!(debug("#declare A = array[3] {1, 2, 3,}; #debug str(A[1] + A[2], 0, 0)"), "5");
-    assert_eq!(debug("#declare A = array[2][2] {{1,2},{3,4}}; #debug str(A[1][0], 0, 0)"), "3");
+    assert_eq!(
+        debug("#declare A = array[3] {1, 2, 3,}; #debug str(A[1] + A[2], 0, 0)"),
+        "5"
+    );
+    assert_eq!(
+        debug("#declare A = array[2][2] {{1,2},{3,4}}; #debug str(A[1][0], 0, 0)"),
+        "3"
+    );
     assert_eq!(debug("#declare A = array[4]; #declare A[2] = 7; #debug str(dimension_size(A, 1), 0, 0) #ifdef (A[1]) #debug \"x\" #end #ifdef (A[2]) #debug \"y\" #end"), "4y");
-    assert_eq!(debug("#macro Inc(A) #declare A = A + 1; #end #declare Arr = array[2] {1, 5}; Inc(Arr[1]) #debug str(Arr[1],0,0)"), "6");
-    assert_eq!(error("#declare A = array[2]; #declare B = A[0];"), "Attempt to access uninitialized array element.");
-    assert_eq!(error("#declare A = array[2]; #declare B = A[2];"), "Array subscript out of range");
+    assert_eq!(
+        debug(
+            "#macro Inc(A) #declare A = A + 1; #end #declare Arr = array[2] {1, 5}; Inc(Arr[1]) #debug str(Arr[1],0,0)"
+        ),
+        "6"
+    );
+    assert_eq!(
+        error("#declare A = array[2]; #declare B = A[0];"),
+        "Attempt to access uninitialized array element."
+    );
+    assert_eq!(
+        error("#declare A = array[2]; #declare B = A[2];"),
+        "Array subscript out of range"
+    );
 }
 
 #[test]
 fn directives_can_split_blocks() {
     let src = "#declare A = 1; #if (A) union { #else merge { #end sphere { 0, 1 } sphere { x, 1 } } #debug \"ok\"";
     assert_eq!(debug(src), "ok");
-    assert_eq!(debug("#declare V = <1, #if (0) 2 #else 3 #end, 0>; #debug str(V.y,0,0)"), "3");
+    assert_eq!(
+        debug("#declare V = <1, #if (0) 2 #else 3 #end, 0>; #debug str(V.y,0,0)"),
+        "3"
+    );
     assert_eq!(debug("#macro Part() 0, 3 #end sphere { Part() } #debug \"ok\""), "ok");
 }
 
@@ -160,25 +224,49 @@ fn hash_before_non_directive_is_dropped() {
 #[test]
 fn semicolon_rule_depends_on_version() {
     let msg = error("#version 3.7; #declare A = 1 #declare B = 2;");
-    assert!(msg.starts_with("All #declares of float, vector, and color require semi-colon"), "{msg}");
-    assert_eq!(debug("#version 3.1; #declare A = 1 #declare B = A + 1; #debug str(B,0,0)"), "2");
+    assert!(
+        msg.starts_with("All #declares of float, vector, and color require semi-colon"),
+        "{msg}"
+    );
+    assert_eq!(
+        debug("#version 3.1; #declare A = 1 #declare B = A + 1; #debug str(B,0,0)"),
+        "2"
+    );
     let msg = error("#version 3.7; #declare B = 1 < 2;");
     assert!(msg.starts_with("All #declares"), "{msg}");
 }
 
 #[test]
 fn common_errors_use_povray_wording() {
-    assert_eq!(error("#declare X = 1 + Foo;"), "Expected 'numeric expression', undeclared identifier 'Foo' found instead");
-    assert_eq!(error("sphere { 0, 1 foo }"), "No matching } in 'sphere', undeclared identifier 'foo' found instead");
-    assert_eq!(error("sphere { 0, 1"), "No matching } in 'sphere', End of File found instead");
+    assert_eq!(
+        error("#declare X = 1 + Foo;"),
+        "Expected 'numeric expression', undeclared identifier 'Foo' found instead"
+    );
+    assert_eq!(
+        error("sphere { 0, 1 foo }"),
+        "No matching } in 'sphere', undeclared identifier 'foo' found instead"
+    );
+    assert_eq!(
+        error("sphere { 0, 1"),
+        "No matching } in 'sphere', End of File found instead"
+    );
     assert_eq!(error("}"), "Expected 'object or directive', } found instead");
-    assert_eq!(error("sphere 1"), "Missing { after 'sphere', float function 'float constant' found instead");
+    assert_eq!(
+        error("sphere 1"),
+        "Missing { after 'sphere', float function 'float constant' found instead"
+    );
     assert_eq!(error("#if (1) #end #end"), "Mis-matched '#end'.");
     assert_eq!(error("#if (1)"), "End of file reached but #end expected.");
-    assert_eq!(error("#declare sphere = 1;"), "Expected 'undeclared identifier', sphere found instead");
+    assert_eq!(
+        error("#declare sphere = 1;"),
+        "Expected 'undeclared identifier', sphere found instead"
+    );
     assert_eq!(error("#error \"stop\""), "Parse halted by #error directive: stop");
     assert_eq!(error("#macro M(A) #end M()"), "Expected 1 parameters but only 0 found.");
-    assert_eq!(error("#if 1 #end"), "Expected '(', float function 'float constant' found instead");
+    assert_eq!(
+        error("#if 1 #end"),
+        "Expected '(', float function 'float constant' found instead"
+    );
     assert_eq!(error("#declare X = \"a\\q\";"), "Illegal escape sequence in string.");
 }
 
@@ -200,13 +288,25 @@ fn unsupported_features_are_named_not_syntax_errors() {
 
 #[test]
 fn unsupported_declarations_only_count_when_used() {
-    let out = parse_text("#declare N = normal { bumps 0.5 } sphere { 0, 1 }", "t.pov", ParseOptions::default());
+    let out = parse_text(
+        "#declare N = normal { bumps 0.5 } sphere { 0, 1 }",
+        "t.pov",
+        ParseOptions::default(),
+    );
     assert!(out.result.is_ok());
     assert!(out.unsupported.is_empty());
-    let out = parse_text("#declare N = normal { bumps 0.5 } #declare M = N; sphere { 0, 1 }", "t.pov", ParseOptions::default());
+    let out = parse_text(
+        "#declare N = normal { bumps 0.5 } #declare M = N; sphere { 0, 1 }",
+        "t.pov",
+        ParseOptions::default(),
+    );
     assert!(out.result.is_ok());
     assert!(out.unsupported.is_empty());
-    let out = parse_text("#declare N = torus { 1, 0.2 } object { N }", "t.pov", ParseOptions::default());
+    let out = parse_text(
+        "#declare N = torus { 1, 0.2 } object { N }",
+        "t.pov",
+        ParseOptions::default(),
+    );
     assert!(out.result.is_ok());
     assert_eq!(out.unsupported.len(), 1);
 }
@@ -214,24 +314,47 @@ fn unsupported_declarations_only_count_when_used() {
 #[test]
 fn diagnostics_show_location_line_and_caret() {
     let out = parse_text("sphere {\n  0, 1 foo\n}\n", "scene.pov", ParseOptions::default());
-    let d = out.result.err().expect("error");
+    let d = out.result.expect_err("error");
     let text = d.render(&out.sources);
-    assert!(text.starts_with("scene.pov:2:8: error: No matching } in 'sphere'"), "{text}");
+    assert!(
+        text.starts_with("scene.pov:2:8: error: No matching } in 'sphere'"),
+        "{text}"
+    );
     assert!(text.contains("0, 1 foo"), "{text}");
     assert!(text.contains("^^^"), "{text}");
 }
 
 #[test]
 fn errors_in_macros_show_the_call_chain() {
-    let out = parse_text("#macro M()\n  sphere { 0, Bad }\n#end\nM()\n", "scene.pov", ParseOptions::default());
-    let d = out.result.err().expect("error");
+    let out = parse_text(
+        "#macro M()\n  sphere { 0, Bad }\n#end\nM()\n",
+        "scene.pov",
+        ParseOptions::default(),
+    );
+    let d = out.result.expect_err("error");
     let text = d.render(&out.sources);
     assert!(text.contains("in macro `M` called at scene.pov:4:1"), "{text}");
 }
-
 
 #[test]
 fn a_declaration_is_bound_before_the_next_directive_runs() {
     let src = "#declare T = texture { pigment { rgb 1 } }\n#declare U = texture { T }\n#declare O = sphere { 0, 1 }\n#declare P = object { O }\n#debug \"ok\"";
     assert_eq!(debug(src), "ok");
+}
+
+#[test]
+fn unused_declarations_built_from_unsupported_values_stay_silent() {
+    let src = "#declare P = pigment { bozo }\n\
+               #declare S = sky_sphere { pigment { gradient y pigment_map { [0 P] [1 P] } } }\n\
+               #declare T = texture { pigment { P } } texture { pigment { P translate y } }\n\
+               #declare U = texture { pigment { rgb 1 } normal { bumps 0.4 } }\n\
+               #default { finish { ambient 0.2 } }\n\
+               sphere { 0, 1 pigment { rgb 1 } }";
+    let out = parse_text(src, "t.pov", ParseOptions::default());
+    assert!(out.result.is_ok());
+    assert!(out.unsupported.is_empty(), "{:?}", out.unsupported);
+    let used = format!("{src}\nsphere {{ 0, 1 texture {{ U }} }}");
+    let out = parse_text(&used, "t.pov", ParseOptions::default());
+    assert_eq!(out.unsupported.len(), 1);
+    assert_eq!(out.unsupported[0].message, "normal is not supported yet");
 }

@@ -86,7 +86,10 @@ fn config() -> Config {
             "--scenes" => c.scenes = PathBuf::from(val),
             "--size" => {
                 let (w, h) = val.split_once('x').unwrap_or_else(|| usage());
-                c.size = (w.parse().unwrap_or_else(|_| usage()), h.parse().unwrap_or_else(|_| usage()));
+                c.size = (
+                    w.parse().unwrap_or_else(|_| usage()),
+                    h.parse().unwrap_or_else(|_| usage()),
+                );
             }
             "--jobs" => c.jobs = val.parse().unwrap_or_else(|_| usage()),
             "--timeout" => c.timeout = val.parse().unwrap_or_else(|_| usage()),
@@ -115,7 +118,10 @@ fn find_scenes(dir: &Path, out: &mut Vec<PathBuf>) {
 /// Runs a command with a time limit; returns (exit code, stderr).
 fn run(cmd: &mut Command) -> (i32, String) {
     match cmd.stdout(Stdio::null()).stderr(Stdio::piped()).output() {
-        Ok(o) => (o.status.code().unwrap_or(-1), String::from_utf8_lossy(&o.stderr).into_owned()),
+        Ok(o) => (
+            o.status.code().unwrap_or(-1),
+            String::from_utf8_lossy(&o.stderr).into_owned(),
+        ),
         Err(e) => (-1, e.to_string()),
     }
 }
@@ -150,7 +156,15 @@ fn judge(c: &Config, scene: &Path, work: &Path) -> Outcome {
             .arg("povray")
             .arg(Path::new("+I").as_os_str().to_string_lossy().to_string() + &name.to_string_lossy())
             .arg(format!("+O{}", out.display()))
-            .args([format!("+W{w}"), format!("+H{h}"), "-A".into(), "-D".into(), "+FN8".into(), "-GA".into(), "+WT1".into()])
+            .args([
+                format!("+W{w}"),
+                format!("+H{h}"),
+                "-A".into(),
+                "-D".into(),
+                "+FN8".into(),
+                "-GA".into(),
+                "+WT1".into(),
+            ])
             .current_dir(dir));
         if code != 0 || !out.exists() {
             let _ = std::fs::write(&failed_marker, "");
@@ -164,7 +178,13 @@ fn judge(c: &Config, scene: &Path, work: &Path) -> Outcome {
         .arg(&c.rovray)
         .arg(format!("+I{}", name.to_string_lossy()))
         .arg(format!("+O{}", ours.display()))
-        .args([format!("+W{w}"), format!("+H{h}"), "-A".into(), "+WT1".into(), "-V".into()])
+        .args([
+            format!("+W{w}"),
+            format!("+H{h}"),
+            "-A".into(),
+            "+WT1".into(),
+            "-V".into(),
+        ])
         .current_dir(dir));
     match code {
         0 => {}
@@ -199,7 +219,10 @@ fn feature_of(detail: &str) -> String {
 fn main() {
     let c = config();
     if !c.rovray.is_file() {
-        eprintln!("corpus: no rovray binary at {} (cargo build --release first, or --rovray PATH)", c.rovray.display());
+        eprintln!(
+            "corpus: no rovray binary at {} (cargo build --release first, or --rovray PATH)",
+            c.rovray.display()
+        );
         std::process::exit(2);
     }
     let mut scenes = Vec::new();
@@ -210,7 +233,10 @@ fn main() {
     }
     let work = std::env::temp_dir().join(format!("rovray-corpus-{}", std::process::id()));
     std::fs::create_dir_all(&work).expect("work folder");
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(c.jobs.max(1)).build().expect("thread pool");
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(c.jobs.max(1))
+        .build()
+        .expect("thread pool");
     let started = Instant::now();
     let results: Vec<(PathBuf, Outcome)> = pool.install(|| {
         scenes
@@ -234,8 +260,22 @@ fn main() {
         }
     }
     let rendered = results.len() - counts.get("povray-failed").copied().unwrap_or(0);
-    println!("\n{} scenes, {} that POV-Ray renders, {:.0} s", results.len(), rendered, started.elapsed().as_secs_f64());
-    for label in ["exact", "close", "different", "unsupported", "error", "crash", "timeout", "povray-failed"] {
+    println!(
+        "\n{} scenes, {} that POV-Ray renders, {:.0} s",
+        results.len(),
+        rendered,
+        started.elapsed().as_secs_f64()
+    );
+    for label in [
+        "exact",
+        "close",
+        "different",
+        "unsupported",
+        "error",
+        "crash",
+        "timeout",
+        "povray-failed",
+    ] {
         println!("  {label:<13} {}", counts.get(label).copied().unwrap_or(0));
     }
     let mut top: Vec<_> = features.iter().collect();
@@ -249,9 +289,22 @@ fn main() {
         let mut s = String::new();
         s.push_str(&format!(
             "Size {}x{}, `-A`, timeout {} s; {} scenes, {} rendered by POV-Ray.\n\n| verdict | scenes |\n|---|---|\n",
-            c.size.0, c.size.1, c.timeout, results.len(), rendered
+            c.size.0,
+            c.size.1,
+            c.timeout,
+            results.len(),
+            rendered
         ));
-        for label in ["exact", "close", "different", "unsupported", "error", "crash", "timeout", "povray-failed"] {
+        for label in [
+            "exact",
+            "close",
+            "different",
+            "unsupported",
+            "error",
+            "crash",
+            "timeout",
+            "povray-failed",
+        ] {
             s.push_str(&format!("| {label} | {} |\n", counts.get(label).copied().unwrap_or(0)));
         }
         s.push_str("\nFirst unsupported feature met per scene:\n\n| feature | scenes |\n|---|---|\n");
@@ -263,7 +316,11 @@ fn main() {
         sorted.sort();
         for (p, o) in &sorted {
             let rel = p.strip_prefix(&c.scenes).unwrap_or(p).display().to_string();
-            s.push_str(&format!("| {rel} | {} | {} |\n", o.label(), o.detail().replace('|', "\\|")));
+            s.push_str(&format!(
+                "| {rel} | {} | {} |\n",
+                o.label(),
+                o.detail().replace('|', "\\|")
+            ));
         }
         s.push_str("\n</details>\n");
         std::fs::write(md, s).expect("write markdown");

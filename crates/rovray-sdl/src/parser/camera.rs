@@ -163,7 +163,10 @@ impl Parser {
             let d = to.normalize();
             let mut r = s.sky.cross(d);
             if r.x.abs() < 1e-10 && r.y.abs() < 1e-10 && r.z.abs() < 1e-10 {
-                self.warn(kw.span, "Camera look_at is parallel to sky; keeping the old right vector.");
+                self.warn(
+                    kw.span,
+                    "Camera look_at is parallel to sky; keeping the old right vector.",
+                );
                 r = cam.right;
             }
             let r = r.normalize();

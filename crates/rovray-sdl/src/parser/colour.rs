@@ -28,7 +28,13 @@ impl Parser {
         let head = |p: &mut Self, terms: u8| -> PResult<Num> {
             let n = p.parse_full()?;
             if n.n > terms && n.n != 1 {
-                p.warn(t.span, format!("Suspicious expression after {}.", t.keyword().map_or("", |k| k.as_str())));
+                p.warn(
+                    t.span,
+                    format!(
+                        "Suspicious expression after {}.",
+                        t.keyword().map_or("", |k| k.as_str())
+                    ),
+                );
             }
             Ok(n.promote(terms))
         };
@@ -105,7 +111,11 @@ impl Parser {
         let g = self.scene.settings.assumed_gamma.unwrap_or(1.0) as f64;
         for v in &mut c.v[..3] {
             let lin = srgb_decode(*v);
-            *v = if (g - 1.0).abs() < 0.01 { lin } else { lin.max(0.0).powf(1.0 / g) };
+            *v = if (g - 1.0).abs() < 0.01 {
+                lin
+            } else {
+                lin.max(0.0).powf(1.0 / g)
+            };
         }
         Ok(())
     }

@@ -156,8 +156,16 @@ impl Parser {
                 self.cursors.last_mut().expect("cursor").pos = pos;
             }
             CondKind::For { var, end, step, body } => {
-                let Some(Value::Num(n)) = self.scopes.lookup(var).cloned().filter(|v| matches!(v, Value::Num(n) if n.n == 1)) else {
-                    return self.err(hash.span, "#for loop variable must remain defined and numerical during loop.");
+                let Some(Value::Num(n)) = self
+                    .scopes
+                    .lookup(var)
+                    .cloned()
+                    .filter(|v| matches!(v, Value::Num(n) if n.n == 1))
+                else {
+                    return self.err(
+                        hash.span,
+                        "#for loop variable must remain defined and numerical during loop.",
+                    );
                 };
                 let next = n.v[0] + step;
                 self.set_local(var, Value::Num(crate::value::Num::float(next)), hash.span)?;
@@ -189,7 +197,12 @@ impl Parser {
 
     fn while_directive(&mut self, hash: Tok) -> PResult<()> {
         if self.condition()? {
-            self.push_cond(CondKind::While { pos: hash.index as usize }, hash.span);
+            self.push_cond(
+                CondKind::While {
+                    pos: hash.index as usize,
+                },
+                hash.span,
+            );
         } else {
             self.skip(SkipTo::End, hash.span)?;
         }
@@ -206,7 +219,11 @@ impl Parser {
         let start = self.parse_float()?;
         self.expect(Punct::Comma)?;
         let end = self.parse_float()?;
-        let step = if self.accept(Punct::Comma)? { self.parse_float()? } else { 1.0 };
+        let step = if self.accept(Punct::Comma)? {
+            self.parse_float()?
+        } else {
+            1.0
+        };
         self.expect(Punct::RParen)?;
         if step.abs() < EPSILON {
             return self.err(hash.span, "#for loop increment must be non-zero.");
@@ -225,7 +242,13 @@ impl Parser {
         self.expect(Punct::LParen)?;
         let value = self.with_directives_enabled(|p| p.parse_float_full())?;
         self.expect(Punct::RParen)?;
-        self.push_cond(CondKind::Switch { value, executing: false }, hash.span);
+        self.push_cond(
+            CondKind::Switch {
+                value,
+                executing: false,
+            },
+            hash.span,
+        );
         self.search_clause(hash.span)
     }
 
@@ -252,7 +275,11 @@ impl Parser {
                 }
             };
             if matched {
-                if let Some(Cond { kind: CondKind::Switch { executing, .. }, .. }) = self.conds.last_mut() {
+                if let Some(Cond {
+                    kind: CondKind::Switch { executing, .. },
+                    ..
+                }) = self.conds.last_mut()
+                {
                     *executing = true;
                 }
                 return Ok(());
@@ -345,7 +372,9 @@ impl Parser {
             if c.pos >= c.end {
                 continue;
             }
-            let TokenKind::Keyword(k) = c.tokens[c.pos].kind else { continue };
+            let TokenKind::Keyword(k) = c.tokens[c.pos].kind else {
+                continue;
+            };
             match k {
                 If | Ifdef | Ifndef | While | For | Switch | Macro => {
                     self.next_raw()?;
@@ -387,10 +416,18 @@ impl Parser {
             return Ok(false);
         };
         if self.accept(Punct::LBracket)? {
-            self.unget(Tok { kind: TokenKind::Punct(Punct::LBracket), ..t });
+            self.unget(Tok {
+                kind: TokenKind::Punct(Punct::LBracket),
+                ..t
+            });
             let idx = self.subscripts(sym, t)?;
-            let Some(place) = self.scopes.find(sym) else { return Ok(false) };
-            let place = Place { index: Some(idx), ..place };
+            let Some(place) = self.scopes.find(sym) else {
+                return Ok(false);
+            };
+            let place = Place {
+                index: Some(idx),
+                ..place
+            };
             return Ok(self.scopes.get(&place).is_some());
         }
         Ok(self.scopes.lookup(sym).is_some())
@@ -415,7 +452,10 @@ impl Parser {
         if let Some(Value::Macro(_)) = self.scopes.lookup(sym) {
             return self.err(
                 name.span,
-                format!("Expected 'undeclared identifier', macro identifier '{}' found instead", self.interner.name(sym)),
+                format!(
+                    "Expected 'undeclared identifier', macro identifier '{}' found instead",
+                    self.interner.name(sym)
+                ),
             );
         }
         let mut index = None;
@@ -450,15 +490,18 @@ impl Parser {
             let semi = self.with_directives_blocked(|p| p.next())?;
             if !semi.is(Punct::Semicolon) {
                 if self.version.has(rovray_scene::Behaviour::DeclareSemicolonRequired) {
-                    return Err(self.diag(Diagnostic::error(
-                        semi.span,
-                        "All #declares of float, vector, and color require semi-colon ';' at end if the \
+                    return Err(self.diag(
+                        Diagnostic::error(
+                            semi.span,
+                            "All #declares of float, vector, and color require semi-colon ';' at end if the \
                          language version is set to 3.5 or higher. Either add the semi-colon or set the \
                          language version to 3.1 or lower.",
-                    ).with_note(format!(
+                        )
+                        .with_note(format!(
                         "found {} here; comparisons at the top of a #declare need parentheses: #declare B = (A < 2);",
                         self.describe(semi)
-                    ))));
+                    )),
+                    ));
                 }
                 self.unget(semi);
             }
@@ -470,8 +513,13 @@ impl Parser {
                 let Some(place) = self.scopes.find(sym) else {
                     return self.err(name.span, "Cannot assign to an element of an undeclared array.");
                 };
-                let place = Place { index: Some(idx), ..place };
-                self.scopes.set(&place, value).map_err(|e| self.assign_error(e, name.span))
+                let place = Place {
+                    index: Some(idx),
+                    ..place
+                };
+                self.scopes
+                    .set(&place, value)
+                    .map_err(|e| self.assign_error(e, name.span))
             }
             None if local => self.set_local(sym, value, name.span),
             None => self
@@ -506,7 +554,10 @@ impl Parser {
         if next.is(Punct::LBracket) {
             let idx = self.subscripts(sym, t)?;
             if let Some(place) = self.scopes.find(sym) {
-                self.scopes.undef_element(&Place { index: Some(idx), ..place });
+                self.scopes.undef_element(&Place {
+                    index: Some(idx),
+                    ..place
+                });
             }
             return Ok(());
         }
@@ -565,23 +616,25 @@ impl Parser {
         }
         let Some(path) = self.find_include(&name) else {
             return Err(self.diag(
-                Diagnostic::error(name_tok.span, format!("Cannot open include file {name}."))
-                    .with_note(format!(
-                        "searched the working folder and the library paths: {}",
-                        self.options
-                            .library_paths
-                            .iter()
-                            .map(|p| p.display().to_string())
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    )),
+                Diagnostic::error(name_tok.span, format!("Cannot open include file {name}.")).with_note(format!(
+                    "searched the working folder and the library paths: {}",
+                    self.options
+                        .library_paths
+                        .iter()
+                        .map(|p| p.display().to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )),
             ));
         };
         let file = match self.file_cache.get(&path) {
             Some(&f) => f,
             None => {
                 let bytes = std::fs::read(&path).map_err(|e| {
-                    self.diag(Diagnostic::error(name_tok.span, format!("Cannot open include file {name}: {e}")))
+                    self.diag(Diagnostic::error(
+                        name_tok.span,
+                        format!("Cannot open include file {name}: {e}"),
+                    ))
                 })?;
                 let text = String::from_utf8_lossy(&bytes).into_owned();
                 let shown = path.display().to_string();

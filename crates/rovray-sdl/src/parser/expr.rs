@@ -11,7 +11,7 @@ use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::symbols::Place;
 use crate::value::{Array, Num, Value};
-use rovray_scene::glam::{DVec2, DVec3};
+use rovray_scene::glam::DVec3;
 use rovray_scene::Span;
 use std::rc::Rc;
 
@@ -71,8 +71,8 @@ pub(super) fn zip(a: Num, b: Num, f: impl Fn(f64, f64) -> f64) -> Num {
     let n = a.n.max(b.n);
     let (a, b) = (a.promote(n), b.promote(n));
     let mut v = [0.0; 5];
-    for i in 0..n as usize {
-        v[i] = f(a.v[i], b.v[i]);
+    for (i, slot) in v.iter_mut().enumerate().take(n as usize) {
+        *slot = f(a.v[i], b.v[i]);
     }
     Num { n, v }
 }
@@ -88,8 +88,21 @@ pub(super) fn is_colour_keyword(k: Keyword) -> bool {
     use Keyword::*;
     matches!(
         k,
-        Color | Rgb | Rgbf | Rgbt | Rgbft | Srgb | Srgbf | Srgbt | Srgbft | Red | Green | Blue
-            | Filter | Transmit | Alpha
+        Color
+            | Rgb
+            | Rgbf
+            | Rgbt
+            | Rgbft
+            | Srgb
+            | Srgbf
+            | Srgbt
+            | Srgbft
+            | Red
+            | Green
+            | Blue
+            | Filter
+            | Transmit
+            | Alpha
     )
 }
 
@@ -124,17 +137,6 @@ impl Parser {
         }
         let n = n.promote(3);
         Ok(DVec3::new(n.v[0], n.v[1], n.v[2]))
-    }
-
-    /// A 2-vector (uv) in a value position.
-    pub(super) fn parse_uv(&mut self) -> PResult<DVec2> {
-        let start = self.peek()?.span;
-        let n = self.parse_additive()?;
-        if n.n > 2 {
-            return self.err(start, "UV_Vector expected but vector or color expression found.");
-        }
-        let n = n.promote(2);
-        Ok(DVec2::new(n.v[0], n.v[1]))
     }
 
     /// `? :`, the whole expression grammar.
@@ -422,7 +424,9 @@ impl Parser {
         let Some(Value::Array(a)) = self.scopes.lookup(sym) else {
             return self.expected("'array identifier'", name);
         };
-        let flat = a.flat_index(&idx).ok_or_else(|| self.diag(Diagnostic::error(name.span, "Array subscript out of range")))?;
+        let flat = a
+            .flat_index(&idx)
+            .ok_or_else(|| self.diag(Diagnostic::error(name.span, "Array subscript out of range")))?;
         match &a.elems[flat] {
             Some(v) => Ok(v.clone()),
             None => self.err(name.span, "Attempt to access uninitialized array element."),
@@ -462,7 +466,8 @@ impl Parser {
                     Ok((Value::Str(self.parse_string()?.into()), false))
                 }
                 Some(Value::Array(_)) => {
-                    let next = self.peek()?;
+                    // Peeking must not run a following directive before this value is bound.
+                    let next = self.with_directives_blocked(|p| p.peek())?;
                     if !next.is(Punct::LBracket) {
                         return Ok((self.scopes.lookup(sym).cloned().expect("array"), false));
                     }
@@ -520,7 +525,10 @@ impl Parser {
                 let idx = self.subscripts(sym, t)?;
                 let next = self.peek()?;
                 let place = self.scopes.find(sym).expect("declared");
-                let place = Place { index: Some(idx), ..place };
+                let place = Place {
+                    index: Some(idx),
+                    ..place
+                };
                 if next.is(Punct::Comma) || next.is(Punct::RParen) {
                     if self.scopes.get(&place).is_none() {
                         return self.err(t.span, "Attempt to access uninitialized array element.");
@@ -583,15 +591,21 @@ impl Parser {
                 )
             }
         };
-        let mut array = Array { dims: dims.clone(), elems: vec![None; total] };
-        if self.accept(Punct::LBrace)? {
+        let mut array = Array {
+            dims: dims.clone(),
+            elems: vec![None; total],
+        };
+        if self.with_directives_blocked(|p| p.accept(Punct::LBrace))? {
             let mut items = Vec::with_capacity(total);
             self.array_initialiser(&dims, &mut items)?;
             let first = items.first().map(Value::type_name);
             for (i, v) in items.into_iter().enumerate() {
                 if let Some(ft) = first {
                     if v.type_name() != ft && !(matches!(v, Value::Num(_))) {
-                        return self.err(kw.span, format!("Attempted to redefine {ft} identifier as {} identifier.", v.type_name()));
+                        return self.err(
+                            kw.span,
+                            format!("Attempted to redefine {ft} identifier as {} identifier.", v.type_name()),
+                        );
                     }
                 }
                 array.elems[i] = Some(v);
@@ -612,7 +626,10 @@ impl Parser {
             } else {
                 let t = self.peek()?;
                 if t.is(Punct::RBrace) {
-                    return self.err(t.span, format!("Array initialiser has {i} items but the array holds {}.", dims[0]));
+                    return self.err(
+                        t.span,
+                        format!("Array initialiser has {i} items but the array holds {}.", dims[0]),
+                    );
                 }
                 out.push(self.parse_rvalue(false)?.0);
             }

@@ -14,12 +14,69 @@ pub(super) fn is_numeric_keyword(k: Keyword) -> bool {
     use Keyword::*;
     matches!(
         k,
-        Abs | Acos | Acosh | Asc | Asin | Asinh | Atan | Atan2 | Atanh | BitwiseAnd | BitwiseOr
-            | BitwiseXor | Ceil | Clock | ClockOn | Cos | Cosh | Defined | Degrees
-            | DimensionSize | Dimensions | Div | Exp | False | FileExists | Floor | Int | Ln
-            | Log | Max | Min | Mod | No | Now | Off | On | Pi | Pow | Radians | Rand | Seed
-            | Select | Sin | Sinh | Sqrt | Strcmp | Strlen | Tan | Tanh | True | Val | Vdot
-            | Version | Vlength | Yes | X | Y | Z | U | V | T | Vcross | Vnormalize | Vrotate
+        Abs | Acos
+            | Acosh
+            | Asc
+            | Asin
+            | Asinh
+            | Atan
+            | Atan2
+            | Atanh
+            | BitwiseAnd
+            | BitwiseOr
+            | BitwiseXor
+            | Ceil
+            | Clock
+            | ClockOn
+            | Cos
+            | Cosh
+            | Defined
+            | Degrees
+            | DimensionSize
+            | Dimensions
+            | Div
+            | Exp
+            | False
+            | FileExists
+            | Floor
+            | Int
+            | Ln
+            | Log
+            | Max
+            | Min
+            | Mod
+            | No
+            | Now
+            | Off
+            | On
+            | Pi
+            | Pow
+            | Radians
+            | Rand
+            | Seed
+            | Select
+            | Sin
+            | Sinh
+            | Sqrt
+            | Strcmp
+            | Strlen
+            | Tan
+            | Tanh
+            | True
+            | Val
+            | Vdot
+            | Version
+            | Vlength
+            | Yes
+            | X
+            | Y
+            | Z
+            | U
+            | V
+            | T
+            | Vcross
+            | Vnormalize
+            | Vrotate
             | VaxisRotate
     )
 }
@@ -56,7 +113,13 @@ impl Parser {
         })?;
         self.args_close()?;
         if v.len() < min {
-            return self.err(at.span, format!("{} needs at least {min} arguments", at.keyword().map_or("", |k| k.as_str())));
+            return self.err(
+                at.span,
+                format!(
+                    "{} needs at least {min} arguments",
+                    at.keyword().map_or("", |k| k.as_str())
+                ),
+            );
         }
         Ok(v)
     }
@@ -154,12 +217,17 @@ impl Parser {
             Min | Max => {
                 let a = self.floats(1, usize::MAX, t)?;
                 let init = if k == Min { f64::INFINITY } else { f64::NEG_INFINITY };
-                f(a.into_iter().fold(init, |m, x| if k == Min { m.min(x) } else { m.max(x) }))
+                f(a.into_iter()
+                    .fold(init, |m, x| if k == Min { m.min(x) } else { m.max(x) }))
             }
             Select => {
                 let a = self.floats(3, 4, t)?;
                 f(if a.len() == 3 {
-                    if a[0] < 0.0 { a[1] } else { a[2] }
+                    if a[0] < 0.0 {
+                        a[1]
+                    } else {
+                        a[2]
+                    }
                 } else if a[0] < 0.0 {
                     a[1]
                 } else if a[0] == 0.0 {
@@ -374,7 +442,11 @@ impl Parser {
                 Strlwr => p.parse_string()?.to_lowercase(),
                 Datetime => {
                     let days = p.parse_float()?;
-                    let fmt = if p.accept(Punct::Comma)? { Some(p.parse_string()?) } else { None };
+                    let fmt = if p.accept(Punct::Comma)? {
+                        Some(p.parse_string()?)
+                    } else {
+                        None
+                    };
                     format_datetime(days, fmt.as_deref())
                 }
                 _ => unreachable!("string function"),
@@ -416,7 +488,11 @@ pub(super) fn format_float(v: f64, width: i64, precision: i64) -> String {
     let w = width.unsigned_abs() as usize;
     if s.len() < w {
         if width < 0 {
-            let (sign, digits) = if let Some(d) = s.strip_prefix('-') { ("-", d.to_string()) } else { ("", s.clone()) };
+            let (sign, digits) = if let Some(d) = s.strip_prefix('-') {
+                ("-", d.to_string())
+            } else {
+                ("", s.clone())
+            };
             s = format!("{sign}{}{digits}", "0".repeat(w - s.len()));
         } else {
             s = format!("{}{s}", " ".repeat(w - s.len()));
@@ -473,9 +549,9 @@ mod tests {
 
     #[test]
     fn str_formats_like_printf() {
-        assert_eq!(format_float(3.14159, 0, -1), "3.141590");
-        assert_eq!(format_float(3.14159, 8, 2), "    3.14");
-        assert_eq!(format_float(3.14159, -8, 2), "00003.14");
+        assert_eq!(format_float(1.23456, 0, -1), "1.234560");
+        assert_eq!(format_float(1.23456, 8, 2), "    1.23");
+        assert_eq!(format_float(1.23456, -8, 2), "00001.23");
         assert_eq!(format_float(-2.5, 5, 0), "   -2");
     }
 

@@ -16,17 +16,27 @@ impl Parser {
         use Keyword::*;
         self.expect_open("light_source")?;
         let t = self.next()?;
-        let mut obj = match t.kind {
+        let light_ident = match t.kind {
             TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
-                Some(Value::Object(o)) if matches!(o.shape, Shape::Light(_)) => (**o).clone(),
-                _ => return self.expected("'light source identifier or position'", t),
+                Some(Value::Object(o)) if matches!(o.shape, Shape::Light(_)) => Some((**o).clone()),
+                Some(Value::Object(_)) => return self.expected("'light source identifier or position'", t),
+                _ => None,
             },
-            _ => {
+            _ => None,
+        };
+        let mut obj = match light_ident {
+            Some(o) => o,
+            None => {
                 self.unget(t);
                 let position = self.parse_vector()?;
                 self.opt_comma()?;
                 let colour = self.parse_rgb()?;
-                rovray_scene::Object::new(Shape::Light(std::boxed::Box::new(rovray_scene::LightSource::point(position, colour, kw.span))), kw.span)
+                rovray_scene::Object::new(
+                    Shape::Light(std::boxed::Box::new(rovray_scene::LightSource::point(
+                        position, colour, kw.span,
+                    ))),
+                    kw.span,
+                )
             }
         };
         loop {

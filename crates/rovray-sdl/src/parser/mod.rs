@@ -124,6 +124,9 @@ pub struct Parser {
     loop_iterations: u64,
     /// Nesting of `{ }` in the tokens read so far (for recovery).
     brace_depth: i64,
+    /// Tokens are being skipped after an unsupported feature: identifiers of
+    /// unsupported values pass without a new report.
+    skipping: bool,
     /// A value already evaluated that the next primary expression starts with.
     primed: Option<(crate::value::Num, rovray_scene::Span)>,
     /// Text written by `#debug`.
@@ -151,7 +154,10 @@ impl Parser {
     pub fn new(options: ParseOptions) -> Self {
         let mut version = LanguageVersion::default();
         if let Some(v) = options.version {
-            version = LanguageVersion { number: v, explicit: true };
+            version = LanguageVersion {
+                number: v,
+                explicit: true,
+            };
         }
         Parser {
             sources: SourceMap::default(),
@@ -176,6 +182,7 @@ impl Parser {
             random_streams: Vec::new(),
             loop_iterations: 0,
             brace_depth: 0,
+            skipping: false,
             primed: None,
             debug_output: String::new(),
             echo_debug: false,

@@ -15,11 +15,44 @@ pub(super) fn is_object_keyword(k: Keyword) -> bool {
     use Keyword::*;
     matches!(
         k,
-        Sphere | Box | Plane | Union | Merge | Intersection | Difference | Object | LightSource
-            | LightGroup | Cylinder | Cone | Torus | Disc | Blob | HeightField | Lathe | Prism
-            | Sor | Superellipsoid | Text | Triangle | SmoothTriangle | Mesh | Mesh2 | Polygon
-            | BicubicPatch | Quadric | Quartic | Cubic | Poly | Polynomial | Isosurface
-            | Parametric | JuliaFractal | SphereSweep | Ovus | Composite
+        Sphere
+            | Box
+            | Plane
+            | Union
+            | Merge
+            | Intersection
+            | Difference
+            | Object
+            | LightSource
+            | LightGroup
+            | Cylinder
+            | Cone
+            | Torus
+            | Disc
+            | Blob
+            | HeightField
+            | Lathe
+            | Prism
+            | Sor
+            | Superellipsoid
+            | Text
+            | Triangle
+            | SmoothTriangle
+            | Mesh
+            | Mesh2
+            | Polygon
+            | BicubicPatch
+            | Quadric
+            | Quartic
+            | Cubic
+            | Poly
+            | Polynomial
+            | Isosurface
+            | Parametric
+            | JuliaFractal
+            | SphereSweep
+            | Ovus
+            | Composite
     )
 }
 
@@ -77,7 +110,10 @@ impl Parser {
         let a = self.parse_vector()?;
         self.opt_comma()?;
         let b = self.parse_vector()?;
-        let shape = Shape::Box { min: a.min(b), max: a.max(b) };
+        let shape = Shape::Box {
+            min: a.min(b),
+            max: a.max(b),
+        };
         self.finish_object(Object::new(shape, kw.span), kw, "box")
     }
 
@@ -93,7 +129,10 @@ impl Parser {
         if len < 1e-10 {
             return self.err(kw.span, "Degenerate plane normal.");
         }
-        let shape = Shape::Plane { normal: n / len, distance: d };
+        let shape = Shape::Plane {
+            normal: n / len,
+            distance: d,
+        };
         self.finish_object(Object::new(shape, kw.span), kw, "plane")
     }
 
@@ -142,7 +181,10 @@ impl Parser {
     /// Reads the object modifiers up to the closing `}` and sets the span.
     pub(super) fn finish_object(&mut self, mut obj: Object, kw: Tok, block: &str) -> PResult<Object> {
         let close = self.object_mods(&mut obj, block)?;
-        obj.span = Span { end: close.span.end, ..kw.span };
+        obj.span = Span {
+            end: close.span.end,
+            ..kw.span
+        };
         Ok(obj)
     }
 
@@ -203,7 +245,7 @@ impl Parser {
                     top.finish = self.parse_finish_body(top.finish.clone())?;
                     obj.texture = Some(Arc::new(tex));
                 }
-                Normal => return Err(self.diag(Diagnostic::unsupported(t.span, "normal"))),
+                Normal => return self.unsupported_value(t, "normal"),
                 Interior => {
                     self.expect_open("interior")?;
                     let base = obj.interior.as_deref().cloned().unwrap_or_default();
@@ -213,7 +255,7 @@ impl Parser {
                     self.expect_open("interior_texture")?;
                     obj.interior_texture = Some(Arc::new(self.parse_texture_body()?));
                 }
-                Material => return Err(self.diag(Diagnostic::unsupported(t.span, "material"))),
+                Material => return self.unsupported_value(t, "material"),
                 NoShadow => obj.flags.no_shadow = true,
                 NoImage => obj.flags.no_image = self.optional_bool()?,
                 NoReflection => obj.flags.no_reflection = self.optional_bool()?,
@@ -234,7 +276,8 @@ impl Parser {
                     self.expect_open(k.as_str())?;
                     self.skip_balanced()?;
                 }
-                BoundedBy | ClippedBy | UvMapping | CutawayTextures | Sturm | Open => {
+                BoundedBy | ClippedBy => return self.unsupported_value(t, k.as_str()),
+                UvMapping | CutawayTextures | Sturm | Open => {
                     return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str())));
                 }
                 _ => return self.no_matching(block, t),
@@ -244,16 +287,18 @@ impl Parser {
 
     /// Skips tokens up to the `}` closing a block whose `{` was read.
     pub(super) fn skip_balanced(&mut self) -> PResult<()> {
-        let mut depth = 1;
-        while depth > 0 {
-            let t = self.next()?;
-            match t.kind {
-                TokenKind::Punct(Punct::LBrace) => depth += 1,
-                TokenKind::Punct(Punct::RBrace) => depth -= 1,
-                TokenKind::Eof => return self.no_matching("block", t),
-                _ => {}
+        self.while_skipping(|p| {
+            let mut depth = 1;
+            while depth > 0 {
+                let t = p.next()?;
+                match t.kind {
+                    TokenKind::Punct(Punct::LBrace) => depth += 1,
+                    TokenKind::Punct(Punct::RBrace) => depth -= 1,
+                    TokenKind::Eof => return p.no_matching("block", t),
+                    _ => {}
+                }
             }
-        }
-        Ok(())
+            Ok(())
+        })
     }
 }

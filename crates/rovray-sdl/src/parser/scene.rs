@@ -17,20 +17,27 @@ impl Parser {
     pub(super) fn run_file(&mut self, _file: FileId) -> PResult<Scene> {
         self.predeclare();
         loop {
-            let t = self.next()?;
-            if t.kind == TokenKind::Eof {
-                if let Some(open) = self.conds.last() {
-                    return self.err(open.span, "End of file reached but #end expected.");
-                }
-                break;
-            }
             let depth = self.brace_depth;
-            if let Err(d) = self.top_level_item(t) {
-                if d.kind != Kind::Unsupported {
-                    return Err(d);
+            // Directives run inside next(), so its unsupported features are caught here too.
+            let step = self.next().and_then(|t| {
+                if t.kind == TokenKind::Eof {
+                    return Ok(false);
                 }
-                self.unsupported.push(*d);
-                self.resync(depth)?;
+                self.top_level_item(t).map(|_| true)
+            });
+            match step {
+                Ok(true) => {}
+                Ok(false) => {
+                    if let Some(open) = self.conds.last() {
+                        return self.err(open.span, "End of file reached but #end expected.");
+                    }
+                    break;
+                }
+                Err(d) if d.kind == Kind::Unsupported => {
+                    self.unsupported.push(*d);
+                    self.resync(depth)?;
+                }
+                Err(d) => return Err(d),
             }
         }
         let mut scene = std::mem::take(&mut self.scene);
@@ -43,14 +50,16 @@ impl Parser {
 
     /// Skips tokens (still running directives) until the brace depth is back to `depth`.
     pub(super) fn resync(&mut self, depth: i64) -> PResult<()> {
-        while self.brace_depth > depth {
-            let t = self.next()?;
-            if t.kind == TokenKind::Eof {
-                self.unget(t);
-                break;
+        self.while_skipping(|p| {
+            while p.brace_depth > depth {
+                let t = p.next()?;
+                if t.kind == TokenKind::Eof {
+                    p.unget(t);
+                    break;
+                }
             }
-        }
-        Ok(())
+            Ok(())
+        })
     }
 
     fn predeclare(&mut self) {
@@ -170,8 +179,8 @@ impl Parser {
                 self.next()?;
                 Value::Transform(Rc::new(self.parse_transform_value()?))
             }
-            Normal | Function | Spline | Media | Density | Fog | Rainbow | SkySphere | Material
-            | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
+            Normal | Function | Spline | Media | Density | Fog | Rainbow | SkySphere | Material | PigmentMap
+            | NormalMap | TextureMap | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }
@@ -182,6 +191,12 @@ impl Parser {
     /// Consumes `[( … )] [{ … }]` after an unsupported value keyword and
     /// reports it.
     pub(super) fn unsupported_value<T>(&mut self, t: Tok, what: &str) -> PResult<T> {
+        self.while_skipping(|p| p.skip_value_body())?;
+        Err(self.diag(Diagnostic::unsupported(t.span, what)))
+    }
+
+    /// Skips `[( … )] [{ … }]`.
+    fn skip_value_body(&mut self) -> PResult<()> {
         if self.accept(Punct::LParen)? {
             let mut depth = 1;
             while depth > 0 {
@@ -197,6 +212,6 @@ impl Parser {
         if self.accept(Punct::LBrace)? {
             self.skip_balanced()?;
         }
-        Err(self.diag(Diagnostic::unsupported(t.span, what)))
+        Ok(())
     }
 }

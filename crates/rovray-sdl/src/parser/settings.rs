@@ -20,7 +20,11 @@ impl Parser {
             };
             match k {
                 AssumedGamma => {
-                    let g = if self.accept_kw(Srgb)?.is_some() { 2.2 } else { self.parse_float()? };
+                    let g = if self.accept_kw(Srgb)?.is_some() {
+                        2.2
+                    } else {
+                        self.parse_float()?
+                    };
                     if self.assumed_gamma_seen {
                         self.warn(t.span, "assumed_gamma given more than once; only the first counts.");
                     } else {

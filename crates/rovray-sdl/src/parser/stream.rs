@@ -97,9 +97,34 @@ pub(super) fn is_directive(k: Keyword) -> bool {
     use Keyword::*;
     matches!(
         k,
-        Declare | Local | Undef | Ifdef | Ifndef | If | Elseif | Else | End | While | For
-            | Switch | Case | Range | Break | Macro | Include | Version | Default | Debug
-            | Warning | Error | Fopen | Fclose | Read | Write | Render | Statistics
+        Declare
+            | Local
+            | Undef
+            | Ifdef
+            | Ifndef
+            | If
+            | Elseif
+            | Else
+            | End
+            | While
+            | For
+            | Switch
+            | Case
+            | Range
+            | Break
+            | Macro
+            | Include
+            | Version
+            | Default
+            | Debug
+            | Warning
+            | Error
+            | Fopen
+            | Fclose
+            | Read
+            | Write
+            | Render
+            | Statistics
     )
 }
 
@@ -114,16 +139,17 @@ impl Parser {
     /// Lexes a file and registers it; lexical errors point into it.
     pub(super) fn add_file(&mut self, text: String, path: PathBuf, name: String) -> PResult<FileId> {
         match lex(&text, &mut self.interner) {
-            Ok(lexed) => Ok(self.sources.add(SourceFile::new(
-                name,
-                path,
-                text,
-                lexed.tokens,
-                lexed.strings,
-            ))),
+            Ok(lexed) => Ok(self
+                .sources
+                .add(SourceFile::new(name, path, text, lexed.tokens, lexed.strings))),
             Err(e) => {
-                let file = self.sources.add(SourceFile::new(name, path, text, Vec::new(), Vec::new()));
-                Err(self.diag(Diagnostic::error(Span::new(file, e.offset, e.offset + e.len), e.message)))
+                let file = self
+                    .sources
+                    .add(SourceFile::new(name, path, text, Vec::new(), Vec::new()));
+                Err(self.diag(Diagnostic::error(
+                    Span::new(file, e.offset, e.offset + e.len),
+                    e.message,
+                )))
             }
         }
     }
@@ -131,7 +157,13 @@ impl Parser {
     pub(super) fn push_cursor(&mut self, file: FileId, kind: CursorKind) {
         let tokens = self.sources.get(file).tokens.clone();
         let end = tokens.len();
-        self.cursors.push(Cursor { file, tokens, pos: 0, end, kind });
+        self.cursors.push(Cursor {
+            file,
+            tokens,
+            pos: 0,
+            end,
+            kind,
+        });
     }
 
     /// Pushes a cursor over a macro body.
@@ -161,8 +193,14 @@ impl Parser {
             .rev()
             .filter_map(|c| match &c.kind {
                 CursorKind::Main => None,
-                CursorKind::Include { name, at } => Some(Origin::Include { name: name.clone(), at: *at }),
-                CursorKind::Macro { name, call } => Some(Origin::Macro { name: name.clone(), call: *call }),
+                CursorKind::Include { name, at } => Some(Origin::Include {
+                    name: name.clone(),
+                    at: *at,
+                }),
+                CursorKind::Macro { name, call } => Some(Origin::Macro {
+                    name: name.clone(),
+                    call: *call,
+                }),
             })
             .collect()
     }
@@ -201,9 +239,7 @@ impl Parser {
                         self.end_include(tok.span)?;
                         continue;
                     }
-                    CursorKind::Macro { .. } => {
-                        return self.err(tok.span, "End of file reached inside a macro body.")
-                    }
+                    CursorKind::Macro { .. } => return self.err(tok.span, "End of file reached inside a macro body."),
                 }
             }
             c.pos += 1;
@@ -214,7 +250,12 @@ impl Parser {
     /// Checks that no directive block opened in the closing cursor is left open.
     fn check_blocks_closed(&self, at: Span) -> PResult<()> {
         let depth = self.cursors.len();
-        if let Some(open) = self.conds.iter().rev().find(|c| c.depth == depth && !matches!(c.kind, CondKind::Macro)) {
+        if let Some(open) = self
+            .conds
+            .iter()
+            .rev()
+            .find(|c| c.depth == depth && !matches!(c.kind, CondKind::Macro))
+        {
             let what = match open.kind {
                 CondKind::While { .. } => "#while",
                 CondKind::For { .. } => "#for",
@@ -239,7 +280,11 @@ impl Parser {
     /// Leaves the macro body the current cursor reads.
     pub(super) fn end_macro(&mut self) -> PResult<()> {
         let c = self.cursors.last().expect("cursor");
-        let at = Span::new(c.file, c.tokens[c.end.min(c.tokens.len() - 1)].start, c.tokens[c.end.min(c.tokens.len() - 1)].end);
+        let at = Span::new(
+            c.file,
+            c.tokens[c.end.min(c.tokens.len() - 1)].start,
+            c.tokens[c.end.min(c.tokens.len() - 1)].end,
+        );
         self.check_blocks_closed(at)?;
         let depth = self.cursors.len();
         while let Some(top) = self.conds.last() {
@@ -303,7 +348,10 @@ impl Parser {
                     match d.kind {
                         TokenKind::Keyword(k) if is_directive(k) => self.directive(k, tok)?,
                         // A `#` before anything else is dropped.
-                        _ => self.pushback.push(Pending { tok: d, processed: false }),
+                        _ => self.pushback.push(Pending {
+                            tok: d,
+                            processed: false,
+                        }),
                     }
                 }
                 TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
@@ -311,8 +359,12 @@ impl Parser {
                         let m = m.clone();
                         self.invoke_macro(m, tok)?;
                     }
-                    Some(Value::Unsupported(d)) => {
-                        let mut use_site = Diagnostic { span: tok.span, origins: Vec::new(), ..(**d).clone() };
+                    Some(Value::Unsupported(d)) if !self.skipping => {
+                        let mut use_site = Diagnostic {
+                            span: tok.span,
+                            origins: Vec::new(),
+                            ..(**d).clone()
+                        };
                         use_site.notes.push(format!(
                             "'{}' was declared at {}",
                             self.interner.name(sym),
@@ -325,6 +377,14 @@ impl Parser {
                 _ => return Ok(tok),
             }
         }
+    }
+
+    /// Runs `f` while skipping tokens that belong to an unsupported feature.
+    pub(super) fn while_skipping<T>(&mut self, f: impl FnOnce(&mut Self) -> PResult<T>) -> PResult<T> {
+        let saved = std::mem::replace(&mut self.skipping, true);
+        let r = f(self);
+        self.skipping = saved;
+        r
     }
 
     /// Gives a token back; the next `next()` returns it again.
@@ -452,7 +512,9 @@ impl Parser {
         } else {
             return Some(format!("'{name}' is not declared at this point"));
         };
-        Some(format!("'{name}' is not declared here; did you forget #include \"{include}\"?"))
+        Some(format!(
+            "'{name}' is not declared here; did you forget #include \"{include}\"?"
+        ))
     }
 
     /// Reads a macro call's arguments and starts reading its body.
@@ -509,16 +571,16 @@ fn describe_keyword(k: Keyword) -> String {
     use Keyword::*;
     let word = k.as_str();
     match k {
-        X | Y | Z | Vcross | Vnormalize | Vrotate | VaxisRotate | Vturbulence | Trace | MinExtent
-        | MaxExtent => format!("vector function '{word}'"),
-        Rgb | Rgbf | Rgbt | Rgbft | Srgb | Srgbf | Srgbt | Srgbft | Red | Green | Blue | Filter
-        | Transmit | Gray | Alpha => format!("color keyword '{word}'"),
-        Abs | Acos | Acosh | Asc | Asin | Asinh | Atan | Atan2 | Atanh | BitwiseAnd | BitwiseOr
-        | BitwiseXor | Ceil | Clock | ClockOn | Cos | Cosh | Defined | Degrees | DimensionSize
-        | Dimensions | Div | Exp | False | FileExists | Floor | Inside | Int | Ln | Log | Max
-        | Min | Mod | No | Now | Off | On | Pi | Pow | Prod | Radians | Rand | Seed | Select
-        | Sin | Sinh | Sqrt | Strcmp | Strlen | Sum | Tan | Tanh | True | Val | Vdot
-        | Version | Vlength | Yes => format!("float function '{word}'"),
+        X | Y | Z | Vcross | Vnormalize | Vrotate | VaxisRotate | Vturbulence | Trace | MinExtent | MaxExtent => {
+            format!("vector function '{word}'")
+        }
+        Rgb | Rgbf | Rgbt | Rgbft | Srgb | Srgbf | Srgbt | Srgbft | Red | Green | Blue | Filter | Transmit | Gray
+        | Alpha => format!("color keyword '{word}'"),
+        Abs | Acos | Acosh | Asc | Asin | Asinh | Atan | Atan2 | Atanh | BitwiseAnd | BitwiseOr | BitwiseXor | Ceil
+        | Clock | ClockOn | Cos | Cosh | Defined | Degrees | DimensionSize | Dimensions | Div | Exp | False
+        | FileExists | Floor | Inside | Int | Ln | Log | Max | Min | Mod | No | Now | Off | On | Pi | Pow | Prod
+        | Radians | Rand | Seed | Select | Sin | Sinh | Sqrt | Strcmp | Strlen | Sum | Tan | Tanh | True | Val
+        | Vdot | Version | Vlength | Yes => format!("float function '{word}'"),
         _ => word.to_string(),
     }
 }

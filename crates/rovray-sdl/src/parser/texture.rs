@@ -7,9 +7,7 @@ use crate::diagnostic::Diagnostic;
 use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::value::Value;
-use rovray_scene::{
-    BlendMap, Finish, Interior, Pattern, PatternKind, Pigment, Rgbft, Texture, Wave,
-};
+use rovray_scene::{BlendMap, Finish, Interior, Pattern, PatternKind, Pigment, Rgbft, Texture, Wave};
 
 /// A pigment while its modifiers are being read.
 struct PigmentBuilder {
@@ -21,7 +19,12 @@ struct PigmentBuilder {
 
 impl PigmentBuilder {
     fn from(p: Pigment) -> Self {
-        let mut b = PigmentBuilder { solid: Rgbft::default(), pattern: None, colour_map: None, list: None };
+        let mut b = PigmentBuilder {
+            solid: Rgbft::default(),
+            pattern: None,
+            colour_map: None,
+            list: None,
+        };
         match p {
             Pigment::Solid(c) => b.solid = c,
             Pigment::Colours { pattern, map } => {
@@ -42,10 +45,16 @@ impl PigmentBuilder {
         };
         if let Some(list) = self.list {
             let entries = list.into_iter().enumerate().map(|(i, p)| (i as f32, p)).collect();
-            return Pigment::Pigments { pattern: Box::new(pattern), map: BlendMap { entries } };
+            return Pigment::Pigments {
+                pattern: Box::new(pattern),
+                map: BlendMap { entries },
+            };
         }
         let map = self.colour_map.unwrap_or_else(|| default_colour_map(&pattern.kind));
-        Pigment::Colours { pattern: Box::new(pattern), map }
+        Pigment::Colours {
+            pattern: Box::new(pattern),
+            map,
+        }
     }
 }
 
@@ -64,16 +73,7 @@ impl Parser {
     /// not supported; directives inside still run.
     pub(super) fn skip_unsupported_block(&mut self, kw: Tok, feature: &str) -> PResult<()> {
         self.expect_open(feature)?;
-        let mut depth = 1;
-        while depth > 0 {
-            let t = self.next()?;
-            match t.kind {
-                TokenKind::Punct(Punct::LBrace) => depth += 1,
-                TokenKind::Punct(Punct::RBrace) => depth -= 1,
-                TokenKind::Eof => return self.no_matching(feature, t),
-                _ => {}
-            }
-        }
+        self.skip_balanced()?;
         self.unsupported_feature(kw.span, feature);
         Ok(())
     }
@@ -171,7 +171,11 @@ impl Parser {
             CubicWave => p.wave = Wave::Cubic,
             PolyWave => {
                 let next = self.peek()?;
-                let e = if self.starts_expression(next) { self.parse_float()? } else { 1.0 };
+                let e = if self.starts_expression(next) {
+                    self.parse_float()?
+                } else {
+                    1.0
+                };
                 p.wave = Wave::Poly(e as f32);
             }
             _ => return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str()))),
@@ -317,11 +321,14 @@ impl Parser {
                 Reflection => self.parse_reflection(&mut f)?,
                 ReflectionExponent => f.reflection_exponent = self.parse_float()? as f32,
                 Irid | Subsurface => {
-                    self.skip_unsupported_block(t, k.as_str())?;
+                    return self.unsupported_value(t, k.as_str());
                 }
                 Ior | Caustics | Refraction => {
                     self.parse_float()?;
-                    self.warn(t.span, format!("'{}' belongs in interior{{}}; ignored in finish", k.as_str()));
+                    self.warn(
+                        t.span,
+                        format!("'{}' belongs in interior{{}}; ignored in finish", k.as_str()),
+                    );
                 }
                 _ => return self.no_matching("finish", t),
             }
@@ -436,7 +443,7 @@ impl Parser {
                     let f = self.parse_finish_body(base)?;
                     tex.layers.last_mut().expect("layer").finish = f;
                 }
-                TokenKind::Keyword(Normal) => self.skip_unsupported_block(t, "normal")?,
+                TokenKind::Keyword(Normal) => return self.unsupported_value(t, "normal"),
                 TokenKind::Keyword(NoBumpScale) => {}
                 TokenKind::Keyword(k) if is_transform_keyword(k) => {
                     let (_, tr) = self.parse_transform_statement(t)?;
@@ -457,7 +464,10 @@ impl Parser {
         self.expect_open("texture")?;
         let mut tex = self.parse_texture_body()?;
         // Peeking must not run a following directive before this value is bound.
-        while self.with_directives_blocked(|p| p.accept_kw(Keyword::Texture))?.is_some() {
+        while self
+            .with_directives_blocked(|p| p.accept_kw(Keyword::Texture))?
+            .is_some()
+        {
             self.expect_open("texture")?;
             let upper = self.parse_texture_body()?;
             tex.layers.extend(upper.layers);
@@ -491,7 +501,7 @@ impl Parser {
                     i.dispersion_samples = (self.parse_float()? as i64).max(2) as u32
                 }
                 TokenKind::Keyword(Refraction) => i.old_refraction = self.parse_float()? as f32,
-                TokenKind::Keyword(Media) => self.skip_unsupported_block(t, "media")?,
+                TokenKind::Keyword(Media) => return self.unsupported_value(t, "media"),
                 _ => return self.no_matching("interior", t),
             }
         }
@@ -525,9 +535,13 @@ impl Parser {
                     let base = self.defaults.finish.clone();
                     self.defaults.finish = self.parse_finish_body(base)?;
                 }
-                TokenKind::Keyword(Normal) => self.skip_unsupported_block(t, "normal")?,
-                TokenKind::Keyword(Radiosity) => self.skip_unsupported_block(t, "radiosity")?,
-                TokenKind::Keyword(Camera) => self.skip_unsupported_block(t, "#default camera")?,
+                TokenKind::Keyword(Normal) => return self.unsupported_value(t, "normal"),
+                TokenKind::Keyword(Radiosity) => {
+                    // Radiosity importance only matters with radiosity, reported where it is enabled.
+                    self.expect_open("radiosity")?;
+                    self.skip_balanced()?;
+                }
+                TokenKind::Keyword(Camera) => return self.unsupported_value(t, "#default camera"),
                 _ => return self.no_matching("default", t),
             }
         }
@@ -539,12 +553,55 @@ pub(super) fn is_pattern_keyword(k: Keyword) -> bool {
     use Keyword::*;
     matches!(
         k,
-        Agate | Aoi | Average | Boxed | Bozo | Brick | Bumps | Cells | Checker | Crackle
-            | Cubic | Cylindrical | DensityFile | Dents | Facets | Function | Gradient | Granite
-            | Hexagon | ImageMap | ImagePattern | Julia | Leopard | Magnet | Mandel | Marble
-            | Object | Onion | Pavement | PigmentPattern | Planar | Quilted | Radial | Ripples
-            | Slope | Spherical | Spiral1 | Spiral2 | Spotted | Square | Tiling | Triangular
-            | Waves | Wood | Wrinkles | UvMapping | BumpMap | Tiles | MaterialMap
+        Agate
+            | Aoi
+            | Average
+            | Boxed
+            | Bozo
+            | Brick
+            | Bumps
+            | Cells
+            | Checker
+            | Crackle
+            | Cubic
+            | Cylindrical
+            | DensityFile
+            | Dents
+            | Facets
+            | Function
+            | Gradient
+            | Granite
+            | Hexagon
+            | ImageMap
+            | ImagePattern
+            | Julia
+            | Leopard
+            | Magnet
+            | Mandel
+            | Marble
+            | Object
+            | Onion
+            | Pavement
+            | PigmentPattern
+            | Planar
+            | Quilted
+            | Radial
+            | Ripples
+            | Slope
+            | Spherical
+            | Spiral1
+            | Spiral2
+            | Spotted
+            | Square
+            | Tiling
+            | Triangular
+            | Waves
+            | Wood
+            | Wrinkles
+            | UvMapping
+            | BumpMap
+            | Tiles
+            | MaterialMap
     )
 }
 
@@ -553,9 +610,33 @@ fn is_pattern_modifier(k: Keyword) -> bool {
     use Keyword::*;
     matches!(
         k,
-        Frequency | Phase | RampWave | TriangleWave | SineWave | ScallopWave | CubicWave
-            | PolyWave | Turbulence | Octaves | Omega | Lambda | Warp | NoiseGenerator
-            | PigmentMap | AgateTurb | BrickSize | Mortar | Form | Metric | Offset | Solid
-            | Control0 | Control1 | Exponent | Interior | Exterior | NoBumpScale
+        Frequency
+            | Phase
+            | RampWave
+            | TriangleWave
+            | SineWave
+            | ScallopWave
+            | CubicWave
+            | PolyWave
+            | Turbulence
+            | Octaves
+            | Omega
+            | Lambda
+            | Warp
+            | NoiseGenerator
+            | PigmentMap
+            | AgateTurb
+            | BrickSize
+            | Mortar
+            | Form
+            | Metric
+            | Offset
+            | Solid
+            | Control0
+            | Control1
+            | Exponent
+            | Interior
+            | Exterior
+            | NoBumpScale
     )
 }

@@ -358,3 +358,22 @@ fn unused_declarations_built_from_unsupported_values_stay_silent() {
     assert_eq!(out.unsupported.len(), 1);
     assert_eq!(out.unsupported[0].message, "normal is not supported yet");
 }
+
+#[test]
+fn declarations_without_semicolons_are_bound_before_the_next_directive() {
+    let src = "#version 3.7;\n#declare A = array[3]\n#declare A[0] = 5;\n#declare S = \"x\"\n#declare T = S\n#debug concat(str(A[0], 0, 0), T)";
+    assert_eq!(debug(src), "5x");
+}
+
+#[test]
+fn vector_literals_accept_a_trailing_comma() {
+    assert_eq!(debug("#declare V = <1, 2, 3,>; #debug str(V.z, 0, 0)"), "3");
+}
+
+#[test]
+fn unsupported_values_in_macro_arguments_are_skipped_whole() {
+    let src = "#macro Id(P, G) P #end\n#declare T = Id(pigment { bozo }, 2.0)\nsphere { 0, 1 pigment { rgb 1 } }";
+    let out = parse_text(src, "t.pov", ParseOptions::default());
+    assert!(out.result.is_ok(), "{:?}", out.result.err());
+    assert!(out.unsupported.is_empty());
+}

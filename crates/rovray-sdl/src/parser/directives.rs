@@ -87,7 +87,7 @@ impl Parser {
         if !open.is(Punct::LParen) {
             return self.expected("'('", open);
         }
-        let v = self.with_directives_enabled(|p| p.parse_float_full())?;
+        let v = self.parse_float_full()?;
         self.expect(Punct::RParen)?;
         Ok(v.abs() > EPSILON)
     }
@@ -240,7 +240,7 @@ impl Parser {
 
     fn switch_directive(&mut self, hash: Tok) -> PResult<()> {
         self.expect(Punct::LParen)?;
-        let value = self.with_directives_enabled(|p| p.parse_float_full())?;
+        let value = self.parse_float_full()?;
         self.expect(Punct::RParen)?;
         self.push_cond(
             CondKind::Switch {
@@ -289,16 +289,16 @@ impl Parser {
 
     fn case_value(&mut self) -> PResult<f64> {
         self.expect(Punct::LParen)?;
-        let v = self.with_directives_enabled(|p| p.parse_float_full())?;
+        let v = self.parse_float_full()?;
         self.expect(Punct::RParen)?;
         Ok(v)
     }
 
     fn range_values(&mut self) -> PResult<(f64, f64)> {
         self.expect(Punct::LParen)?;
-        let a = self.with_directives_enabled(|p| p.parse_float_full())?;
+        let a = self.parse_float_full()?;
         self.expect(Punct::Comma)?;
-        let b = self.with_directives_enabled(|p| p.parse_float_full())?;
+        let b = self.parse_float_full()?;
         self.expect(Punct::RParen)?;
         Ok((a, b))
     }
@@ -470,12 +470,12 @@ impl Parser {
         if !eq.is(Punct::Eq) {
             return self.expected("'='", eq);
         }
-        let depth = self.brace_depth;
-        let (value, numeric) = match self.parse_rvalue(true) {
+        let at = self.nesting();
+        let (value, numeric) = match self.with_directives_blocked(|p| p.parse_rvalue()) {
             Ok(v) => v,
             Err(d) if d.kind == crate::diagnostic::Kind::Unsupported => {
                 // The identifier holds the problem; only a later use reports it.
-                self.resync(depth)?;
+                self.resync(at)?;
                 while self.with_directives_blocked(|p| p.peek())?.is_kw(Keyword::Texture) {
                     self.next()?;
                     self.expect_open("texture")?;

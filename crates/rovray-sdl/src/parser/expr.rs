@@ -314,7 +314,7 @@ impl Parser {
         match t.kind {
             TokenKind::Number(x) => Ok(Num::float(x)),
             TokenKind::Punct(Punct::LParen) => {
-                let n = self.with_directives_enabled(|p| p.parse_full())?;
+                let n = self.parse_full()?;
                 self.expect(Punct::RParen)?;
                 Ok(n)
             }
@@ -342,11 +342,18 @@ impl Parser {
     fn parse_vector_literal(&mut self, open: Tok) -> PResult<Num> {
         let mut comps = vec![self.component(open.span)?];
         loop {
-            let t = self.next()?;
+            let mut t = self.next()?;
             if t.is(Punct::Gt) {
                 break;
             }
-            if !t.is(Punct::Comma) {
+            if t.is(Punct::Comma) {
+                // A trailing comma before '>' is accepted.
+                t = self.peek()?;
+                if t.is(Punct::Gt) {
+                    self.next()?;
+                    break;
+                }
+            } else {
                 self.unget(t);
                 if !self.starts_expression(t) {
                     return self.expected("'>'", t);
@@ -396,7 +403,7 @@ impl Parser {
                 self.unget(t);
                 break;
             }
-            let v = self.with_directives_enabled(|p| p.parse_float())?;
+            let v = self.parse_float()?;
             let close = self.expect(Punct::RBracket)?;
             let i = (v + EPSILON) as i64;
             if v + EPSILON < 0.0 {
@@ -435,12 +442,12 @@ impl Parser {
 
     /// The right-hand side of `#declare`, a macro argument or an array item.
     /// Returns the value and whether it was numeric (for the `;` rule).
-    pub(super) fn parse_rvalue(&mut self, in_declare: bool) -> PResult<(Value, bool)> {
+    pub(super) fn parse_rvalue(&mut self) -> PResult<(Value, bool)> {
         let t = self.next()?;
         match t.kind {
             TokenKind::Keyword(k) if is_colour_keyword(k) => {
                 self.unget(t);
-                let c = self.with_directives_blocked_if(in_declare, |p| p.parse_colour_num())?;
+                let c = self.parse_colour_num()?;
                 Ok((Value::Num(c.rounded_to_f32()), true))
             }
             TokenKind::Keyword(k) if is_string_function(k) => {
@@ -459,15 +466,14 @@ impl Parser {
             TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
                 Some(Value::Num(_)) | None => {
                     self.unget(t);
-                    self.numeric_rvalue(in_declare)
+                    self.numeric_rvalue()
                 }
                 Some(Value::Str(_)) => {
                     self.unget(t);
                     Ok((Value::Str(self.parse_string()?.into()), false))
                 }
                 Some(Value::Array(_)) => {
-                    // Peeking must not run a following directive before this value is bound.
-                    let next = self.with_directives_blocked(|p| p.peek())?;
+                    let next = self.peek()?;
                     if !next.is(Punct::LBracket) {
                         return Ok((self.scopes.lookup(sym).cloned().expect("array"), false));
                     }
@@ -475,7 +481,7 @@ impl Parser {
                     match v {
                         Value::Num(n) => {
                             self.primed = Some((n, t.span));
-                            self.numeric_rvalue(in_declare)
+                            self.numeric_rvalue()
                         }
                         other => Ok((other, false)),
                     }
@@ -484,21 +490,13 @@ impl Parser {
             },
             _ => {
                 self.unget(t);
-                self.numeric_rvalue(in_declare)
+                self.numeric_rvalue()
             }
         }
     }
 
-    fn with_directives_blocked_if<T>(&mut self, block: bool, f: impl FnOnce(&mut Self) -> PResult<T>) -> PResult<T> {
-        if block {
-            self.with_directives_blocked(f)
-        } else {
-            f(self)
-        }
-    }
-
-    fn numeric_rvalue(&mut self, in_declare: bool) -> PResult<(Value, bool)> {
-        let n = self.with_directives_blocked_if(in_declare, |p| p.parse_additive())?;
+    fn numeric_rvalue(&mut self) -> PResult<(Value, bool)> {
+        let n = self.parse_additive()?;
         let n = if n.n == 5 { n.rounded_to_f32() } else { n };
         Ok((Value::Num(n), true))
     }
@@ -508,7 +506,7 @@ impl Parser {
         let t = self.next()?;
         let TokenKind::Ident(sym) = t.kind else {
             self.unget(t);
-            return Ok(MacroArg::Value(self.parse_rvalue(false)?.0));
+            return Ok(MacroArg::Value(self.parse_rvalue()?.0));
         };
         let Some(value) = self.scopes.lookup(sym).cloned() else {
             let next = self.peek()?;
@@ -539,7 +537,7 @@ impl Parser {
                 return match v {
                     Some(Value::Num(n)) => {
                         self.primed = Some((n, t.span));
-                        Ok(MacroArg::Value(self.numeric_rvalue(false)?.0))
+                        Ok(MacroArg::Value(self.numeric_rvalue()?.0))
                     }
                     Some(other) => Ok(MacroArg::Value(other)),
                     None => self.err(t.span, "Attempt to access uninitialized array element."),
@@ -551,7 +549,7 @@ impl Parser {
             return Ok(MacroArg::Ref(self.scopes.find(sym).expect("declared")));
         }
         self.unget(t);
-        Ok(MacroArg::Value(self.parse_rvalue(false)?.0))
+        Ok(MacroArg::Value(self.parse_rvalue()?.0))
     }
 
     /// `array[d1][d2]… [{ items }]`.
@@ -595,7 +593,7 @@ impl Parser {
             dims: dims.clone(),
             elems: vec![None; total],
         };
-        if self.with_directives_blocked(|p| p.accept(Punct::LBrace))? {
+        if self.accept(Punct::LBrace)? {
             let mut items = Vec::with_capacity(total);
             self.array_initialiser(&dims, &mut items)?;
             let first = items.first().map(Value::type_name);
@@ -631,7 +629,7 @@ impl Parser {
                         format!("Array initialiser has {i} items but the array holds {}.", dims[0]),
                     );
                 }
-                out.push(self.parse_rvalue(false)?.0);
+                out.push(self.parse_rvalue()?.0);
             }
         }
         self.opt_comma()?;

@@ -93,7 +93,7 @@ impl Parser {
     /// `( F )`: one-argument functions take a full expression.
     fn one_float(&mut self) -> PResult<f64> {
         self.args_open()?;
-        let v = self.with_directives_enabled(|p| p.parse_float_full())?;
+        let v = self.parse_float_full()?;
         self.args_close()?;
         Ok(v)
     }
@@ -102,15 +102,12 @@ impl Parser {
     fn floats(&mut self, min: usize, max: usize, at: Tok) -> PResult<Vec<f64>> {
         self.args_open()?;
         let mut v = Vec::new();
-        self.with_directives_enabled(|p| {
-            loop {
-                v.push(p.parse_float()?);
-                if v.len() == max || !p.accept(Punct::Comma)? {
-                    break;
-                }
+        loop {
+            v.push(self.parse_float()?);
+            if v.len() == max || !self.accept(Punct::Comma)? {
+                break;
             }
-            Ok(())
-        })?;
+        }
         self.args_close()?;
         if v.len() < min {
             return self.err(
@@ -125,7 +122,7 @@ impl Parser {
     }
 
     fn vector_arg(&mut self) -> PResult<rovray_scene::glam::DVec3> {
-        self.with_directives_enabled(|p| p.parse_vector())
+        self.parse_vector()
     }
 
     /// A numeric primary that starts with keyword `k`.
@@ -297,7 +294,7 @@ impl Parser {
                 self.expect(Punct::Comma)?;
                 let axis = self.vector_arg()?;
                 self.expect(Punct::Comma)?;
-                let d = self.with_directives_enabled(|p| p.parse_float())?;
+                let d = self.parse_float()?;
                 self.args_close()?;
                 let c = rovray_scene::Transform::axis_rotation(axis, d).point(a);
                 Num::vec3(c.x, c.y, c.z)
@@ -390,7 +387,7 @@ impl Parser {
     pub(super) fn string_function(&mut self, k: Keyword, t: Tok) -> PResult<String> {
         use Keyword::*;
         self.args_open()?;
-        let s = self.with_directives_enabled(|p| -> PResult<String> {
+        let s = (|p: &mut Self| -> PResult<String> {
             Ok(match k {
                 Str => {
                     let v = p.parse_float()?;
@@ -451,7 +448,7 @@ impl Parser {
                 }
                 _ => unreachable!("string function"),
             })
-        })?;
+        })(self)?;
         self.args_close()?;
         if s.len() > self.options.limits.max_string_len {
             return Err(self.diag(Diagnostic::error(t.span, "String too long.")));

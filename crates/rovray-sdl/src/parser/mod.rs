@@ -106,9 +106,10 @@ pub struct Parser {
     cursors: Vec<Cursor>,
     pushback: Vec<Pending>,
     conds: Vec<Cond>,
-    /// Directives are not executed at this cursor depth (top level of a
-    /// numeric `#declare` right-hand side).
-    directive_block: Option<usize>,
+    /// Directives are not executed at exactly this nesting (the top level of
+    /// a `#declare` right-hand side, as in POV-Ray), so a declaration is bound
+    /// before a following directive runs.
+    directive_block: Option<stream::Nesting>,
     /// Lexed include files by path, reused when included again.
     file_cache: HashMap<PathBuf, rovray_scene::FileId>,
     options: ParseOptions,
@@ -122,8 +123,10 @@ pub struct Parser {
     /// `seed()` streams.
     random_streams: Vec<u32>,
     loop_iterations: u64,
-    /// Nesting of `{ }` in the tokens read so far (for recovery).
+    /// Nesting of `{ }` in the tokens read so far.
     brace_depth: i64,
+    /// Nesting of `( )` and `[ ]` in the tokens read so far.
+    group_depth: i64,
     /// Tokens are being skipped after an unsupported feature: identifiers of
     /// unsupported values pass without a new report.
     skipping: bool,
@@ -182,6 +185,7 @@ impl Parser {
             random_streams: Vec::new(),
             loop_iterations: 0,
             brace_depth: 0,
+            group_depth: 0,
             skipping: false,
             primed: None,
             debug_output: String::new(),

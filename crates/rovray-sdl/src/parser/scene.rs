@@ -17,7 +17,7 @@ impl Parser {
     pub(super) fn run_file(&mut self, _file: FileId) -> PResult<Scene> {
         self.predeclare();
         loop {
-            let depth = self.brace_depth;
+            let depth = self.nesting();
             // Directives run inside next(), so its unsupported features are caught here too.
             let step = self.next().and_then(|t| {
                 if t.kind == TokenKind::Eof {
@@ -48,10 +48,11 @@ impl Parser {
         Ok(scene)
     }
 
-    /// Skips tokens (still running directives) until the brace depth is back to `depth`.
-    pub(super) fn resync(&mut self, depth: i64) -> PResult<()> {
+    /// Skips tokens (still running directives) until the bracket nesting is
+    /// back to `depth`.
+    pub(super) fn resync(&mut self, depth: super::stream::Nesting) -> PResult<()> {
         self.while_skipping(|p| {
-            while p.brace_depth > depth {
+            while p.brace_depth > depth.braces || p.group_depth > depth.groups {
                 let t = p.next()?;
                 if t.kind == TokenKind::Eof {
                     p.unget(t);

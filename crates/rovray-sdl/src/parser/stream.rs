@@ -86,6 +86,14 @@ pub(super) struct Cond {
     pub span: Span,
 }
 
+/// Where the reader is, structurally: cursor depth and bracket nesting.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct Nesting {
+    pub cursors: usize,
+    pub braces: i64,
+    pub groups: i64,
+}
+
 /// A pushed-back token; unprocessed ones still go through directive handling.
 pub(super) struct Pending {
     pub tok: Tok,
@@ -298,21 +306,27 @@ impl Parser {
         Ok(())
     }
 
-    /// Whether `#` is executed as a directive at the current position.
-    fn directives_blocked(&self) -> bool {
-        self.directive_block == Some(self.cursors.len())
+    /// The current nesting.
+    pub(super) fn nesting(&self) -> Nesting {
+        Nesting { cursors: self.cursors.len(), braces: self.brace_depth, groups: self.group_depth }
     }
 
-    /// Runs `f` with directives disabled at the current cursor depth (the
-    /// top level of numeric declarations, where POV-Ray does the same).
+    /// Whether `#` is executed as a directive at the current position.
+    fn directives_blocked(&self) -> bool {
+        self.directive_block == Some(self.nesting())
+    }
+
+    /// Runs `f` with directives disabled at the current nesting (the top
+    /// level of a declaration's value); inside brackets, blocks and macro
+    /// bodies read by `f` they still run.
     pub(super) fn with_directives_blocked<T>(&mut self, f: impl FnOnce(&mut Self) -> PResult<T>) -> PResult<T> {
-        let saved = self.directive_block.replace(self.cursors.len());
+        let saved = self.directive_block.replace(self.nesting());
         let r = f(self);
         self.directive_block = saved;
         r
     }
 
-    /// Runs `f` with directives enabled again (inside parentheses and brackets).
+    /// Runs `f` with directives enabled again (inside `< >` vector literals).
     pub(super) fn with_directives_enabled<T>(&mut self, f: impl FnOnce(&mut Self) -> PResult<T>) -> PResult<T> {
         let saved = self.directive_block.take();
         let r = f(self);
@@ -338,6 +352,14 @@ impl Parser {
                 }
                 TokenKind::Punct(Punct::RBrace) => {
                     self.brace_depth -= 1;
+                    return Ok(tok);
+                }
+                TokenKind::Punct(Punct::LParen | Punct::LBracket) => {
+                    self.group_depth += 1;
+                    return Ok(tok);
+                }
+                TokenKind::Punct(Punct::RParen | Punct::RBracket) => {
+                    self.group_depth -= 1;
                     return Ok(tok);
                 }
                 TokenKind::Punct(Punct::Hash) => {

@@ -3,11 +3,10 @@
 //! of a scene file the way the `rovray` command renders it.
 
 use image::{Rgb, RgbImage};
-use rovray_render::{Curve, Encoding, RenderOptions};
-use std::path::{Path, PathBuf};
-
-/// POV-Ray's include folder on Debian.
-pub const SYSTEM_INCLUDE: &str = "/usr/share/povray-3.7/include";
+use rovray_cli::options::Options;
+use rovray_cli::settings::{parse_options, render_options};
+use rovray_render::Encoding;
+use std::path::Path;
 
 /// How close two images are.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -100,24 +99,23 @@ pub fn side_by_side(ours: &RgbImage, reference: &RgbImage) -> RgbImage {
     out
 }
 
-/// Include search folders for a scene: its folder, then the system includes.
-pub fn library_paths(scene: &Path) -> Vec<PathBuf> {
-    let mut v = vec![scene.parent().map_or(PathBuf::from("."), Path::to_path_buf)];
-    if Path::new(SYSTEM_INCLUDE).is_dir() {
-        v.push(PathBuf::from(SYSTEM_INCLUDE));
-    }
-    v
+/// The extra POV-Ray options a scene asks for on a `// render: …` line
+/// among its first lines (the reference images are rendered with them too).
+pub fn scene_options(text: &str) -> Vec<String> {
+    text.lines()
+        .take(5)
+        .filter_map(|l| l.strip_prefix("// render:"))
+        .flat_map(|l| l.split_whitespace().map(str::to_string))
+        .collect()
 }
 
-/// Renders a scene file in-process to 8-bit RGB, as `rovray +W +H -A` would.
-pub fn render_file(scene: &Path, width: u32, height: u32) -> Result<RgbImage, String> {
-    let opts = rovray_sdl::ParseOptions {
-        library_paths: library_paths(scene),
-        width,
-        height,
-        ..Default::default()
-    };
-    let out = rovray_sdl::parse_file(scene, opts);
+/// Renders a scene file in-process to 8-bit RGB at `width × height` with
+/// POV-Ray options `args`, through the same settings code as `rovray`.
+pub fn render_file(scene: &Path, width: u32, height: u32, args: &[String]) -> Result<RgbImage, String> {
+    let mut all = vec![format!("+W{width}"), format!("+H{height}"), "-A".to_string()];
+    all.extend(args.iter().cloned());
+    let o = Options::from_args(&all, false)?;
+    let out = rovray_sdl::parse_file(scene, parse_options(&o, scene));
     let parsed = match &out.result {
         Err(d) => return Err(d.render(&out.sources)),
         Ok(_) if !out.unsupported.is_empty() => {
@@ -125,16 +123,8 @@ pub fn render_file(scene: &Path, width: u32, height: u32) -> Result<RgbImage, St
         }
         Ok(s) => s,
     };
-    let rendered = rovray_render::render(
-        parsed,
-        &RenderOptions {
-            width,
-            height,
-            alpha: false,
-        },
-        &|_, _| {},
-    );
-    let enc = Encoding::for_scene(parsed.settings.assumed_gamma, parsed.version, Curve::Srgb);
+    let rendered = rovray_render::render(parsed, &render_options(&o), &|_, _| {});
+    let enc = Encoding::for_scene(parsed.settings.assumed_gamma, parsed.version, o.file_gamma);
     let bytes = rovray_render::output::encode_rgb8(&rendered.image, &enc);
     RgbImage::from_raw(width, height, bytes).ok_or_else(|| "image size mismatch".to_string())
 }

@@ -5,7 +5,7 @@
 //! in pov-tests/out/NAME.png.
 
 use libtest_mimic::{Arguments, Failed, Trial};
-use pov_tests::{compare, render_file, side_by_side, Verdict};
+use pov_tests::{compare, render_file, scene_options, side_by_side, Verdict};
 use std::path::{Path, PathBuf};
 
 const WIDTH: u32 = 160;
@@ -18,7 +18,7 @@ fn check(scene: &Path, reference: &Path, out_dir: &Path) -> Result<(), Failed> {
         .next()
         .is_some_and(|l| l.starts_with("// tolerance: close"));
     let reference = image::open(reference).map_err(|e| format!("reference: {e}"))?.to_rgb8();
-    let ours = render_file(scene, WIDTH, HEIGHT)?;
+    let ours = render_file(scene, WIDTH, HEIGHT, &scene_options(&text))?;
     let c = compare(&ours, &reference);
     let ok = c.verdict == Verdict::Exact || (close_ok && c.verdict == Verdict::Close);
     if ok {

@@ -2,7 +2,6 @@
 //! (`rovray +Iscene.pov +Oout.png +W320 +H240`), and `rovray check` parses
 //! scenes without rendering them.
 
-mod options;
 mod render_cmd;
 
 use std::process::ExitCode;

@@ -1,48 +1,16 @@
 //! The render and check commands: options → parse → report → render →
 //! atomic write → statistics.
 
-use crate::options::{Options, Output};
 use crate::EXIT_UNSUPPORTED;
 use indicatif::{ProgressBar, ProgressStyle};
-use rovray_render::{Encoding, Format, RenderOptions};
-use rovray_sdl::{Kind, ParseOptions, ParseOutcome};
+use rovray_cli::options::{Options, Output};
+use rovray_cli::settings::{parse_options, render_options};
+use rovray_render::{Encoding, Format};
+use rovray_sdl::{Kind, ParseOutcome};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
-
-/// POV-Ray's include folder on Debian.
-const SYSTEM_INCLUDE: &str = "/usr/share/povray-3.7/include";
-
-fn parse_options(o: &Options, input: &Path) -> ParseOptions {
-    let mut library_paths = Vec::new();
-    if let Some(dir) = input.parent() {
-        library_paths.push(if dir.as_os_str().is_empty() {
-            PathBuf::from(".")
-        } else {
-            dir.to_path_buf()
-        });
-    }
-    library_paths.extend(o.library_paths.iter().cloned());
-    let sys = PathBuf::from(SYSTEM_INCLUDE);
-    if sys.is_dir() && !library_paths.contains(&sys) {
-        library_paths.push(sys);
-    }
-    let frame = o.frames.0 as f64;
-    ParseOptions {
-        library_paths,
-        working_dir: PathBuf::from("."),
-        width: o.width,
-        height: o.height,
-        clock: o.clock.unwrap_or(0.0),
-        clock_on: o.clock.is_some(),
-        frames: (if o.frames.1 > o.frames.0 { frame } else { 0.0 }, 0.0, 0.0),
-        clocks: (0.0, 0.0, 0.0),
-        declares: o.declares.clone(),
-        version: o.version.map(|v| (v * 100.0 + 0.5) as u32),
-        limits: Default::default(),
-    }
-}
 
 /// Prints warnings and unsupported features; returns whether the scene can be rendered.
 fn report(out: &ParseOutcome, show_warnings: bool) -> Result<(), ExitCode> {
@@ -120,11 +88,7 @@ pub fn render(args: &[String]) -> ExitCode {
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     };
-    let opts = RenderOptions {
-        width: o.width,
-        height: o.height,
-        alpha: o.alpha,
-    };
+    let opts = render_options(&o);
     let rendered = rovray_render::render(&scene, &opts, &progress);
     bar.finish_and_clear();
     let render_time = t1.elapsed();

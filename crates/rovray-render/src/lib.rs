@@ -2,9 +2,12 @@
 //! independent 32×32 blocks on rayon's thread pool (so the result does not
 //! depend on the number of threads), and writes it as PNG, PPM or OpenEXR.
 
+mod aa;
 mod camera;
 mod interior;
 mod intersect;
+mod jitter;
+mod noise;
 pub mod output;
 mod pigment;
 mod prepare;
@@ -12,6 +15,7 @@ mod ray;
 mod shapes;
 mod trace;
 
+pub use aa::Antialias;
 pub use output::{Curve, Encoding, Format};
 pub use trace::RayStats;
 
@@ -54,6 +58,8 @@ pub struct RenderOptions {
     pub height: u32,
     /// Keep background transparency (`+UA`).
     pub alpha: bool,
+    /// Anti-aliasing, if on.
+    pub antialias: Option<Antialias>,
 }
 
 /// The outcome of a render.
@@ -79,6 +85,7 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
     let total = (bx * by) as usize;
     let done = AtomicUsize::new(0);
     let cam = CameraRays::new(&scene.camera, w, h);
+    let working = scene.settings.assumed_gamma.map_or(Curve::Neutral, Curve::power);
     let blocks: Vec<(u32, u32)> = (0..by).flat_map(|j| (0..bx).map(move |i| (i, j))).collect();
     let results: Vec<(Vec<Pixel>, RayStats)> = blocks
         .par_iter()
@@ -91,14 +98,29 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
             let origin_stack = cam
                 .single_origin()
                 .then(|| tracer.containing_interiors(scene.camera.location));
-            let mut px = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
-            for y in y0..y1 {
-                for x in x0..x1 {
-                    let ray = cam.ray(x as f64, y as f64);
-                    let stack = origin_stack.unwrap_or_else(|| tracer.containing_interiors(ray.origin));
-                    px.push(tracer.trace_camera_ray(&ray, &stack).into());
+            let mut sample = |x: f64, y: f64| {
+                let ray = cam.ray(x, y);
+                let stack = origin_stack.unwrap_or_else(|| tracer.containing_interiors(ray.origin));
+                tracer.trace_camera_ray(&ray, &stack)
+            };
+            let px: Vec<Pixel> = match &opts.antialias {
+                None => (y0..y1)
+                    .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+                    .map(|(x, y)| sample(x as f64, y as f64).into())
+                    .collect(),
+                Some(aa) => {
+                    let rect = aa::BlockRect {
+                        left: x0 as i32,
+                        top: y0 as i32,
+                        width: (x1 - x0) as i32,
+                        height: (y1 - y0) as i32,
+                    };
+                    aa::render_block(aa, working, rect, &mut sample)
+                        .into_iter()
+                        .map(Pixel::from)
+                        .collect()
                 }
-            }
+            };
             let n = done.fetch_add(1, Ordering::Relaxed) + 1;
             progress(n, total);
             (px, tracer.stats)

@@ -188,7 +188,7 @@ fn judge(c: &Config, scene: &Path, work: &Path) -> Outcome {
         .current_dir(dir));
     match code {
         0 => {}
-        3 => return Outcome::Unsupported(first_line(&err, "not supported yet")),
+        3 => return Outcome::Unsupported(first_line(&err, "unsupported:")),
         1 => return Outcome::Error(first_line(&err, "error:")),
         124 => return Outcome::Timeout,
         _ => return Outcome::Crash(format!("exit {code}: {}", first_line(&err, "panicked"))),
@@ -212,7 +212,7 @@ fn judge(c: &Config, scene: &Path, work: &Path) -> Outcome {
 
 /// The feature named in "X is not supported yet".
 fn feature_of(detail: &str) -> String {
-    let msg = detail.split(": error: ").nth(1).unwrap_or(detail);
+    let msg = detail.split(": unsupported: ").nth(1).unwrap_or(detail);
     msg.strip_suffix(" is not supported yet").unwrap_or(msg).to_string()
 }
 

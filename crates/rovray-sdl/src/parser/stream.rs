@@ -308,7 +308,11 @@ impl Parser {
 
     /// The current nesting.
     pub(super) fn nesting(&self) -> Nesting {
-        Nesting { cursors: self.cursors.len(), braces: self.brace_depth, groups: self.group_depth }
+        Nesting {
+            cursors: self.cursors.len(),
+            braces: self.brace_depth,
+            groups: self.group_depth,
+        }
     }
 
     /// Whether `#` is executed as a directive at the current position.

@@ -65,6 +65,8 @@ pub struct PreparedScene {
     pub materials: Vec<Material>,
     /// Interiors, deduplicated by identity (shared interiors stay shared).
     pub interiors: Vec<Interior>,
+    /// Scene-wide pattern settings.
+    pub patterns: crate::pattern::PatternContext,
 }
 
 struct Builder {
@@ -177,10 +179,12 @@ impl PreparedScene {
                 roots.push(Root { node, bounds, interior });
             }
         }
+        let s = &scene.settings;
         PreparedScene {
             roots,
             materials: b.materials,
             interiors: b.interiors,
+            patterns: crate::pattern::PatternContext::new(s.noise_generator, s.number_of_waves),
         }
     }
 }

@@ -5,9 +5,9 @@
 
 use crate::interior::InteriorStack;
 use crate::intersect::{closest_hit, inside, Hit, Scratch};
-use crate::pigment;
 use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
+use crate::{normal, pigment};
 use glam::DVec3;
 use rovray_scene::{Behaviour, Finish, LightSource, Rgb, Rgbft, Scene};
 
@@ -216,30 +216,39 @@ impl<'a> Tracer<'a> {
         let mut trans = 1.0f32;
         let mut reflections = [None::<PendingReflection>; MAX_LAYERS];
         let mut top_finish: Option<&Finish> = None;
-        let cos_i = -d.dot(n);
+        let mut top_normal = n;
         for (i, layer) in texture.layers.iter().rev().enumerate().take(MAX_LAYERS) {
             if trans <= settings.adc_bailout {
                 break;
             }
+            let nl = match &layer.normal {
+                Some(bumps) => normal::perturb(&prepared.patterns, bumps, p, n),
+                None => n,
+            };
             if top_finish.is_none() {
                 top_finish = Some(&layer.finish);
+                top_normal = nl;
             }
-            let c = pigment::evaluate(&layer.pigment, p);
+            let cos_i = -d.dot(nl);
+            let c = pigment::evaluate(&prepared.patterns, &layer.pigment, p);
             let f = &layer.finish;
             let w = weight * trans;
             let (amount, r_weight) = self.reflectivity(f, cos_i, c.rgb(), mat.interior, stack, w);
-            if f.reflects() || f.fresnel {
+            if amount != Rgb::BLACK {
                 reflections[i] = Some(PendingReflection {
                     weight: r_weight,
-                    normal: n,
+                    normal: nl,
                     amount,
                     exponent: f.reflection_exponent,
                 });
             }
             let att = opacity(c, self.modern_opacity);
             let mut local = c.rgb() * f.ambient * settings.ambient_light * att + c.rgb() * f.emission * att;
-            for light in &self.scene.lights {
-                local += self.light_contribution(light, f, c.rgb(), att, p, n, d, mat.flags.double_illuminate, stack);
+            if f.diffuse != 0.0 || f.diffuse_back != 0.0 || f.specular != 0.0 || f.phong != 0.0 {
+                for light in &self.scene.lights {
+                    local +=
+                        self.light_contribution(light, f, c.rgb(), att, p, nl, d, mat.flags.double_illuminate, stack);
+                }
             }
             result += local * fil;
             fil *= c.transmittance();
@@ -254,7 +263,7 @@ impl<'a> Tracer<'a> {
         if trans > settings.adc_bailout {
             let tw = weight * fil.max_abs();
             if let Some(tf) = top_finish {
-                let (col, was_tir, fade) = self.transmit(ray, kind, hit, p, n, level, tw, stack, tf);
+                let (col, was_tir, fade) = self.transmit(ray, kind, hit, p, top_normal, level, tw, stack, tf);
                 tir = was_tir;
                 if tir {
                     result += fade * col.rgb;
@@ -266,10 +275,10 @@ impl<'a> Tracer<'a> {
         }
 
         for r in reflections.iter().flatten() {
-            if tir && r.normal == n {
+            if tir && (r.normal - top_normal).abs().max_element() <= 1e-10 {
                 continue;
             }
-            let col = self.reflect(ray, p, r.normal, outward_facing(outward, d), level, r.weight, stack);
+            let col = self.reflect(ray, p, r.normal, n, level, r.weight, stack);
             let col = if r.exponent != 1.0 {
                 col.map(|x| x.max(0.0).powf(1.0 / r.exponent))
             } else {
@@ -533,7 +542,7 @@ impl<'a> Tracer<'a> {
             let interior = &prepared.interiors[mat.interior];
             let cos = hit.normal.dot(l).abs();
             for layer in &mat.texture.layers {
-                let c = pigment::evaluate(&layer.pigment, q);
+                let c = pigment::evaluate(&prepared.patterns, &layer.pigment, q);
                 colour *= c.transmittance();
                 if interior.caustics != 0.0 {
                     colour *= 1.0 + cos.powf(45.0 * interior.caustics as f64) as f32;
@@ -553,14 +562,6 @@ impl<'a> Tracer<'a> {
             origin = q;
             remaining -= hit.t;
         }
-    }
-}
-
-fn outward_facing(outward: DVec3, d: DVec3) -> DVec3 {
-    if outward.dot(d) > 0.0 {
-        -outward
-    } else {
-        outward
     }
 }
 

@@ -20,11 +20,11 @@ pub use camera::{Camera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
 pub use light::LightSource;
 pub use object::{Csg, CsgOp, Object, ObjectFlags, Shape, TransformOp};
-pub use pattern::{BlendMap, Pattern, PatternKind, Warp, Wave};
+pub use pattern::{BlendMap, Crackle, Pattern, PatternKind, Turbulence, Warp, Wave};
 pub use scene::Scene;
 pub use settings::GlobalSettings;
 pub use span::{FileId, Span};
-pub use texture::{Finish, Interior, Layer, Pigment, Texture};
+pub use texture::{Finish, Interior, Layer, Normal, Pigment, Texture};
 pub use transform::Transform;
 pub use version::{Behaviour, LanguageVersion, IMPLICIT_EFFECTIVE_VERSION};
 

@@ -1,22 +1,142 @@
 //! Patterns: functions from a point in pattern space to a value, shared by
-//! pigments, normals and texture maps.
+//! pigments, normals and texture maps, with their warps and wave shaping.
 
 use crate::Transform;
 use glam::DVec3;
+
+/// Turbulence parameters (classic `turbulence` or `warp { turbulence }`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Turbulence {
+    /// Displacement amount per axis.
+    pub amount: DVec3,
+    /// Number of noise octaves (1..=10).
+    pub octaves: u32,
+    /// Amplitude factor per octave.
+    pub omega: f64,
+    /// Frequency factor per octave.
+    pub lambda: f64,
+}
+
+impl Default for Turbulence {
+    fn default() -> Self {
+        Turbulence {
+            amount: DVec3::ZERO,
+            octaves: 6,
+            omega: 0.5,
+            lambda: 2.0,
+        }
+    }
+}
+
+/// Crackle settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Crackle {
+    /// Weights of the three nearest distances.
+    pub form: DVec3,
+    /// Distance metric exponent.
+    pub metric: f64,
+    /// Distance offset.
+    pub offset: f64,
+    /// `solid`: one noise value per cell.
+    pub solid: bool,
+}
+
+impl Default for Crackle {
+    fn default() -> Self {
+        Crackle {
+            form: DVec3::new(-1.0, 1.0, 0.0),
+            metric: 2.0,
+            offset: 0.0,
+            solid: false,
+        }
+    }
+}
 
 /// The pattern functions rovray evaluates.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PatternKind {
     /// `checker`: alternates 0 and 1 on unit cubes.
     Checker,
+    /// `hexagon`: 0, 1, 2 on a hexagonal tiling of the xz plane.
+    Hexagon,
+    /// `brick`: 0 for mortar, 1 for brick.
+    Brick {
+        /// Brick size.
+        size: DVec3,
+        /// Mortar width.
+        mortar: f64,
+    },
     /// `gradient <v>`: distance along the (normalised) vector.
     Gradient(DVec3),
+    /// `radial`: angle around the y axis.
+    Radial,
+    /// `onion`: concentric spheres.
+    Onion,
+    /// `leopard`: regular spots.
+    Leopard,
+    /// `spherical`: 1 at the origin down to 0 at radius 1.
+    Spherical,
+    /// `boxed`: like spherical with the max norm.
+    Boxed,
+    /// `cylindrical`: around the y axis.
+    Cylindrical,
+    /// `planar`: around the xz plane.
+    Planar,
+    /// `bozo` and `spotted`: noise.
+    Bozo,
+    /// `bumps` used as a pigment: noise.
+    Bumps,
+    /// `dents` used as a pigment: noise cubed.
+    Dents,
+    /// `wrinkles` used as a pigment.
+    Wrinkles,
+    /// `granite`.
+    Granite,
+    /// `marble`: turbulent stripes along x.
+    Marble,
+    /// `wood`: turbulent rings around z.
+    Wood,
+    /// `agate` with its `agate_turb`.
+    Agate(f64),
+    /// `crackle`.
+    Crackle(Crackle),
+    /// `cells`: one random value per unit cube.
+    Cells,
+    /// `ripples`.
+    Ripples,
+    /// `waves`.
+    Waves,
+    /// `quilted` with `control0`, `control1`.
+    Quilted(f64, f64),
+    /// `spiral1 n`.
+    Spiral1(i32),
+    /// `spiral2 n`.
+    Spiral2(i32),
 }
 
 impl PatternKind {
     /// Whether the pattern selects discrete entries (frequency 0, no wrapping).
     pub fn is_discrete(&self) -> bool {
-        matches!(self, PatternKind::Checker)
+        matches!(
+            self,
+            PatternKind::Checker | PatternKind::Hexagon | PatternKind::Brick { .. }
+        )
+    }
+
+    /// The wave a pattern uses unless told otherwise.
+    pub fn default_wave(&self) -> Wave {
+        match self {
+            PatternKind::Marble | PatternKind::Wood | PatternKind::Spiral1(_) | PatternKind::Spiral2(_) => {
+                Wave::Triangle
+            }
+            _ => Wave::Ramp,
+        }
+    }
+
+    /// Whether the pattern consumes the classic turbulence itself instead of
+    /// displacing the point with it.
+    pub fn uses_turbulence_internally(&self) -> bool {
+        matches!(self, PatternKind::Marble | PatternKind::Wood)
     }
 }
 
@@ -39,9 +159,13 @@ pub enum Wave {
 
 /// One entry of a pattern's warp list, in evaluation order.
 #[derive(Clone, Debug, PartialEq)]
+// Transforms are the common warp; keeping them inline avoids an indirection per evaluation.
+#[allow(clippy::large_enum_variant)]
 pub enum Warp {
     /// A transformation: the point is mapped through its inverse.
     Transform(Transform),
+    /// `warp { turbulence … }`: the point is displaced by vector turbulence.
+    Turbulence(Turbulence),
 }
 
 /// A pattern with its modifiers.
@@ -51,24 +175,31 @@ pub struct Pattern {
     pub kind: PatternKind,
     /// Applied to the point before evaluation, first to last.
     pub warps: Vec<Warp>,
+    /// Classic `turbulence` (applied after the warps, or used by marble/wood/agate).
+    pub turbulence: Option<Turbulence>,
     /// `frequency` (0 disables wrapping).
     pub frequency: f32,
     /// `phase`.
     pub phase: f32,
     /// Wave shaping.
     pub wave: Wave,
+    /// `noise_generator` (None: the scene's).
+    pub noise_generator: Option<u8>,
 }
 
 impl Pattern {
     /// A pattern with POV-Ray's default modifiers for its kind.
     pub fn new(kind: PatternKind) -> Self {
         let frequency = if kind.is_discrete() { 0.0 } else { 1.0 };
+        let wave = kind.default_wave();
         Pattern {
             kind,
             warps: Vec::new(),
+            turbulence: None,
             frequency,
             phase: 0.0,
-            wave: Wave::Ramp,
+            wave,
+            noise_generator: None,
         }
     }
 
@@ -80,6 +211,11 @@ impl Pattern {
         } else {
             self.warps.insert(0, Warp::Transform(*t));
         }
+    }
+
+    /// Adds a `warp { }` (warps are applied in reverse order of writing).
+    pub fn add_warp(&mut self, w: Warp) {
+        self.warps.insert(0, w);
     }
 }
 

@@ -15,6 +15,10 @@ pub struct GlobalSettings {
     pub ambient_light: Rgb,
     /// Index of refraction of the atmosphere.
     pub ior: f32,
+    /// Noise generator of patterns that do not choose one (1, 2 or 3).
+    pub noise_generator: u8,
+    /// Number of wave sources of `ripples` and `waves`.
+    pub number_of_waves: u32,
 }
 
 impl Default for GlobalSettings {
@@ -25,6 +29,8 @@ impl Default for GlobalSettings {
             adc_bailout: 1.0 / 255.0,
             ambient_light: Rgb::WHITE,
             ior: 1.0,
+            noise_generator: 2,
+            number_of_waves: 10,
         }
     }
 }

@@ -54,6 +54,26 @@ impl Pigment {
     }
 }
 
+/// A normal pattern: perturbs the surface normal.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Normal {
+    /// The pattern.
+    pub pattern: Pattern,
+    /// Bump amount (`bump_size`, or the number after the pattern).
+    pub amount: f32,
+    /// Sample spacing for patterns without their own normal function.
+    pub accuracy: f32,
+    /// `no_bump_scale`.
+    pub no_bump_scale: bool,
+}
+
+impl Normal {
+    /// Applies an object or texture transformation to the normal's space.
+    pub fn transform(&mut self, t: &Transform) {
+        self.pattern.transform(t);
+    }
+}
+
 /// How a surface reacts to light. Values are `f32` as POV-Ray stores them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Finish {
@@ -132,6 +152,8 @@ impl Finish {
 pub struct Layer {
     /// The layer's colour.
     pub pigment: Pigment,
+    /// The layer's normal perturbation, if any.
+    pub normal: Option<Normal>,
     /// The layer's finish.
     pub finish: Finish,
 }
@@ -140,6 +162,9 @@ impl Layer {
     /// Applies a transformation to the layer's patterns.
     pub fn transform(&mut self, t: &Transform) {
         self.pigment.transform(t);
+        if let Some(n) = &mut self.normal {
+            n.transform(t);
+        }
     }
 }
 

@@ -137,6 +137,8 @@ pub enum Value {
     Texture(Rc<Texture>),
     /// A pigment.
     Pigment(Rc<Pigment>),
+    /// A normal.
+    Normal(Rc<rovray_scene::Normal>),
     /// A finish.
     Finish(Rc<Finish>),
     /// An interior.
@@ -165,6 +167,7 @@ impl Value {
             Value::Object(_) => "object",
             Value::Texture(_) => "texture",
             Value::Pigment(_) => "pigment",
+            Value::Normal(_) => "normal",
             Value::Finish(_) => "finish",
             Value::Interior(_) => "interior",
             Value::Camera(_) => "camera",

@@ -15,6 +15,7 @@ mod expr;
 mod functions;
 mod light;
 mod objects;
+mod pattern;
 mod scene;
 mod settings;
 mod stream;
@@ -84,6 +85,7 @@ impl Default for ParseOptions {
 #[derive(Clone)]
 struct Defaults {
     pigment: Pigment,
+    normal: Option<rovray_scene::Normal>,
     finish: Finish,
 }
 
@@ -92,6 +94,7 @@ impl Defaults {
         Texture {
             layers: vec![rovray_scene::Layer {
                 pigment: self.pigment.clone(),
+                normal: self.normal.clone(),
                 finish: self.finish.clone(),
             }],
         }
@@ -117,6 +120,8 @@ pub struct Parser {
     defaults: Defaults,
     scene: Scene,
     camera_seen: bool,
+    /// `global_settings { noise_generator }`, if given.
+    noise_generator: Option<u8>,
     assumed_gamma_seen: bool,
     warnings: Vec<Diagnostic>,
     unsupported: Vec<Diagnostic>,
@@ -175,10 +180,12 @@ impl Parser {
             version,
             defaults: Defaults {
                 pigment: Pigment::default(),
+                normal: None,
                 finish: Finish::default(),
             },
             scene: Scene::default(),
             camera_seen: false,
+            noise_generator: None,
             assumed_gamma_seen: false,
             warnings: Vec::new(),
             unsupported: Vec::new(),

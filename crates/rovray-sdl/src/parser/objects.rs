@@ -245,7 +245,13 @@ impl Parser {
                     top.finish = self.parse_finish_body(top.finish.clone())?;
                     obj.texture = Some(Arc::new(tex));
                 }
-                Normal => return self.unsupported_value(t, "normal"),
+                Normal => {
+                    self.expect_open("normal")?;
+                    let mut tex = self.texture_of(obj);
+                    let top = tex.layers.last_mut().expect("layer");
+                    top.normal = Some(self.parse_normal_body(top.normal.take())?);
+                    obj.texture = Some(Arc::new(tex));
+                }
                 Interior => {
                     self.expect_open("interior")?;
                     let base = obj.interior.as_deref().cloned().unwrap_or_default();

@@ -42,6 +42,8 @@ impl Parser {
         }
         let mut scene = std::mem::take(&mut self.scene);
         scene.version = self.version;
+        let legacy_noise = !self.version.has(rovray_scene::Behaviour::NoiseGenerator2);
+        scene.settings.noise_generator = self.noise_generator.unwrap_or(if legacy_noise { 1 } else { 2 });
         if scene.objects.is_empty() && scene.lights.is_empty() && self.unsupported.is_empty() {
             self.warn(rovray_scene::Span::default(), "No objects in scene.");
         }
@@ -180,8 +182,14 @@ impl Parser {
                 self.next()?;
                 Value::Transform(Rc::new(self.parse_transform_value()?))
             }
-            Normal | Function | Spline | Media | Density | Fog | Rainbow | SkySphere | Material | PigmentMap
-            | NormalMap | TextureMap | SlopeMap | DensityMap => {
+            Normal => {
+                self.next()?;
+                self.expect_open("normal")?;
+                let base = self.defaults.normal.clone();
+                Value::Normal(Rc::new(self.parse_normal_body(base)?))
+            }
+            Function | Spline | Media | Density | Fog | Rainbow | SkySphere | Material | PigmentMap | NormalMap
+            | TextureMap | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

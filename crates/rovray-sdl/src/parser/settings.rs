@@ -47,7 +47,15 @@ impl Parser {
                 Charset => {
                     self.next()?;
                 }
-                MaxIntersections | NumberOfWaves | NoiseGenerator | MmPerUnit => {
+                NoiseGenerator => {
+                    let g = self.parse_float()? as i64;
+                    self.noise_generator = Some(g.clamp(1, 3) as u8);
+                }
+                NumberOfWaves => {
+                    let n = self.parse_float()? as i64;
+                    self.scene.settings.number_of_waves = n.max(1) as u32;
+                }
+                MaxIntersections | MmPerUnit => {
                     self.parse_float()?;
                 }
                 HfGray16 => {

@@ -1,5 +1,6 @@
 //! Textures, pigments, finishes, interiors, colour maps and `#default`.
 
+use super::pattern::{is_pattern_keyword, is_pattern_modifier};
 use super::stream::Tok;
 use super::transform::is_transform_keyword;
 use super::{PResult, Parser};
@@ -7,14 +8,14 @@ use crate::diagnostic::Diagnostic;
 use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::value::Value;
-use rovray_scene::{BlendMap, Finish, Interior, Pattern, PatternKind, Pigment, Rgbft, Texture, Wave};
+use rovray_scene::{BlendMap, Finish, Interior, Normal, Pattern, PatternKind, Pigment, Rgbft, Texture};
 
 /// A pigment while its modifiers are being read.
 struct PigmentBuilder {
     solid: Rgbft,
     pattern: Option<Pattern>,
     colour_map: Option<BlendMap<Rgbft>>,
-    list: Option<Vec<Pigment>>,
+    pigment_map: Option<BlendMap<Pigment>>,
 }
 
 impl PigmentBuilder {
@@ -23,7 +24,7 @@ impl PigmentBuilder {
             solid: Rgbft::default(),
             pattern: None,
             colour_map: None,
-            list: None,
+            pigment_map: None,
         };
         match p {
             Pigment::Solid(c) => b.solid = c,
@@ -33,7 +34,7 @@ impl PigmentBuilder {
             }
             Pigment::Pigments { pattern, map } => {
                 b.pattern = Some(*pattern);
-                b.list = Some(map.entries.into_iter().map(|(_, p)| p).collect());
+                b.pigment_map = Some(map);
             }
         }
         b
@@ -43,11 +44,10 @@ impl PigmentBuilder {
         let Some(pattern) = self.pattern else {
             return Pigment::Solid(self.solid);
         };
-        if let Some(list) = self.list {
-            let entries = list.into_iter().enumerate().map(|(i, p)| (i as f32, p)).collect();
+        if let Some(map) = self.pigment_map {
             return Pigment::Pigments {
                 pattern: Box::new(pattern),
-                map: BlendMap { entries },
+                map,
             };
         }
         let map = self.colour_map.unwrap_or_else(|| default_colour_map(&pattern.kind));
@@ -63,9 +63,52 @@ fn default_colour_map(kind: &PatternKind) -> BlendMap<Rgbft> {
     let c = |r, g, b| Rgbft::new(r, g, b, 0.0, 0.0);
     let entries = match kind {
         PatternKind::Checker => vec![(0.0, c(0.0, 0.0, 1.0)), (1.0, c(0.0, 1.0, 0.0))],
-        PatternKind::Gradient(_) => vec![(0.0, c(0.0, 0.0, 0.0)), (1.0, c(1.0, 1.0, 1.0))],
+        PatternKind::Hexagon => vec![
+            (0.0, c(0.0, 0.0, 1.0)),
+            (1.0, c(0.0, 1.0, 0.0)),
+            (2.0, c(1.0, 0.0, 0.0)),
+        ],
+        PatternKind::Brick { .. } => vec![(0.0, c(0.5, 0.5, 0.5)), (1.0, c(0.6, 0.15, 0.15))],
+        PatternKind::Bozo => vec![
+            (0.4, c(1.0, 1.0, 1.0)),
+            (0.4, c(0.0, 1.0, 0.0)),
+            (0.6, c(0.0, 1.0, 0.0)),
+            (0.6, c(0.0, 0.0, 1.0)),
+            (0.8, c(0.0, 0.0, 1.0)),
+            (0.8, c(1.0, 0.0, 0.0)),
+        ],
+        PatternKind::Wood => vec![(0.6, c(0.666, 0.312, 0.2)), (0.6, c(0.4, 0.1333, 0.066))],
+        PatternKind::Marble => vec![
+            (0.0, c(0.9, 0.8, 0.8)),
+            (0.9, c(0.9, 0.08, 0.08)),
+            (0.9, c(0.0, 0.0, 0.0)),
+        ],
+        PatternKind::Agate(_) => vec![
+            (0.0, c(1.0, 1.0, 1.0)),
+            (0.5, c(0.95, 0.75, 0.5)),
+            (0.5, c(0.9, 0.7, 0.5)),
+            (0.6, c(0.9, 0.7, 0.4)),
+            (0.6, c(1.0, 0.7, 0.4)),
+            (1.0, c(0.6, 0.3, 0.0)),
+        ],
+        PatternKind::Radial => vec![
+            (0.0, c(0.0, 1.0, 1.0)),
+            (0.333, c(1.0, 1.0, 0.0)),
+            (0.666, c(1.0, 0.0, 1.0)),
+            (1.0, c(0.0, 1.0, 1.0)),
+        ],
+        _ => vec![(0.0, c(0.0, 0.0, 0.0)), (1.0, c(1.0, 1.0, 1.0))],
     };
     BlendMap { entries }
+}
+
+/// How many list items a list pattern takes (`checker a, b`).
+fn list_size(kind: &PatternKind) -> usize {
+    match kind {
+        PatternKind::Checker | PatternKind::Brick { .. } => 2,
+        PatternKind::Hexagon => 3,
+        _ => 0,
+    }
 }
 
 impl Parser {
@@ -86,6 +129,11 @@ impl Parser {
 
     /// `pigment { … }` after the `{`, starting from `base`.
     pub(super) fn parse_pigment_body(&mut self, base: Pigment) -> PResult<Pigment> {
+        self.pigment_until(base, Punct::RBrace)
+    }
+
+    /// A pigment body up to `end` (`}`, or `]` in a pigment_map entry).
+    fn pigment_until(&mut self, base: Pigment, end: Punct) -> PResult<Pigment> {
         let mut b = PigmentBuilder::from(base);
         let mut t = self.next()?;
         if let TokenKind::Ident(sym) = t.kind {
@@ -95,21 +143,18 @@ impl Parser {
             }
         }
         match t.kind {
-            TokenKind::Keyword(Keyword::Checker) => {
-                b = PigmentBuilder::from(Pigment::Solid(Rgbft::default()));
-                b.pattern = Some(Pattern::new(PatternKind::Checker));
-                let items = self.pattern_list(2)?;
-                if !items.is_empty() {
-                    b.list = Some(items);
-                }
-            }
-            TokenKind::Keyword(Keyword::Gradient) => {
-                let v = self.parse_vector()?;
-                b = PigmentBuilder::from(Pigment::Solid(Rgbft::default()));
-                b.pattern = Some(Pattern::new(PatternKind::Gradient(v.normalize_or_zero())));
-            }
             TokenKind::Keyword(k) if is_pattern_keyword(k) => {
-                return Err(self.diag(Diagnostic::unsupported(t.span, &format!("the {} pattern", k.as_str()))));
+                let kind = self.pattern_head(t)?;
+                let n = list_size(&kind);
+                b = PigmentBuilder::from(Pigment::Solid(Rgbft::default()));
+                b.pattern = Some(Pattern::new(kind));
+                if n > 0 {
+                    let items = self.pattern_list(n)?;
+                    if !items.is_empty() {
+                        let entries = items.into_iter().enumerate().map(|(i, p)| (i as f32, p)).collect();
+                        b.pigment_map = Some(BlendMap { entries });
+                    }
+                }
             }
             _ if self.starts_colour(t) => {
                 self.unget(t);
@@ -120,24 +165,26 @@ impl Parser {
         loop {
             let t = self.next()?;
             match t.kind {
-                TokenKind::Punct(Punct::RBrace) => return Ok(b.build()),
+                TokenKind::Punct(p) if p == end => return Ok(b.build()),
                 TokenKind::Keyword(k) if is_transform_keyword(k) => {
                     let (_, tr) = self.parse_transform_statement(t)?;
                     if let Some(p) = &mut b.pattern {
                         p.transform(&tr);
                     }
-                    if let Some(list) = &mut b.list {
-                        for p in list {
-                            p.transform(&tr);
-                        }
-                    }
                 }
                 TokenKind::Keyword(Keyword::ColorMap) => {
                     let map = self.parse_colour_map()?;
-                    if b.pattern.is_none() || b.list.is_some() {
-                        return self.err(t.span, "Cannot use color_map with this pattern type.");
+                    match &b.pattern {
+                        Some(p) if list_size(&p.kind) == 0 => b.colour_map = Some(map),
+                        _ => return self.err(t.span, "Cannot use color_map with this pattern type."),
                     }
-                    b.colour_map = Some(map);
+                }
+                TokenKind::Keyword(Keyword::PigmentMap) => {
+                    let map = self.parse_pigment_map()?;
+                    match &b.pattern {
+                        Some(p) if list_size(&p.kind) == 0 => b.pigment_map = Some(map),
+                        _ => return self.err(t.span, "Cannot use pigment_map with this pattern type."),
+                    }
                 }
                 TokenKind::Keyword(Keyword::QuickColor) => {
                     self.parse_colour()?;
@@ -149,7 +196,7 @@ impl Parser {
                     self.pattern_modifier(k, t, p)?;
                 }
                 _ => {
-                    if self.starts_colour(t) && b.pattern.is_none() {
+                    if b.pattern.is_none() && matches!(t.kind, TokenKind::Keyword(k) if is_pattern_keyword(k)) {
                         self.warn(t.span, "Pigment type unspecified or not 1st item.");
                     }
                     return self.no_matching("pigment", t);
@@ -158,29 +205,91 @@ impl Parser {
         }
     }
 
-    /// Wave, frequency and phase modifiers of a pattern.
-    fn pattern_modifier(&mut self, k: Keyword, t: Tok, p: &mut Pattern) -> PResult<()> {
-        use Keyword::*;
-        match k {
-            Frequency => p.frequency = self.parse_float()? as f32,
-            Phase => p.phase = self.parse_float()? as f32,
-            RampWave => p.wave = Wave::Ramp,
-            TriangleWave => p.wave = Wave::Triangle,
-            SineWave => p.wave = Wave::Sine,
-            ScallopWave => p.wave = Wave::Scallop,
-            CubicWave => p.wave = Wave::Cubic,
-            PolyWave => {
-                let next = self.peek()?;
-                let e = if self.starts_expression(next) {
-                    self.parse_float()?
-                } else {
-                    1.0
-                };
-                p.wave = Wave::Poly(e as f32);
+    /// `pigment_map { [v PIGMENT] … }` (keyword read).
+    fn parse_pigment_map(&mut self) -> PResult<BlendMap<Pigment>> {
+        self.expect_open("pigment_map")?;
+        let mut entries = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Punct(Punct::LBracket) => {
+                    let v = self.parse_float()? as f32;
+                    self.opt_comma()?;
+                    let base = self.defaults.pigment.clone();
+                    entries.push((v, self.pigment_until(base, Punct::RBracket)?));
+                }
+                _ => return self.no_matching("pigment_map", t),
             }
-            _ => return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str()))),
         }
-        Ok(())
+        if entries.is_empty() {
+            let at = self.peek()?.span;
+            return self.err(at, "Must have at least one entry in pigment_map.");
+        }
+        Ok(BlendMap { entries })
+    }
+
+    /// `normal { … }` after the `{`, starting from `base`.
+    pub(super) fn parse_normal_body(&mut self, base: Option<Normal>) -> PResult<Normal> {
+        let mut n = base;
+        let mut t = self.next()?;
+        if let TokenKind::Ident(sym) = t.kind {
+            if let Some(Value::Normal(x)) = self.scopes.lookup(sym) {
+                n = Some((**x).clone());
+                t = self.next()?;
+            }
+        }
+        if let TokenKind::Keyword(k) = t.kind {
+            if is_pattern_keyword(k) {
+                let kind = self.pattern_head(t)?;
+                if list_size(&kind) > 0 && self.starts_normal_list()? {
+                    return Err(self.diag(Diagnostic::unsupported(t.span, "normal lists")));
+                }
+                let mut amount = 0.5;
+                self.opt_comma()?;
+                let next = self.peek()?;
+                if self.starts_expression(next) {
+                    amount = self.parse_float()?;
+                }
+                n = Some(Normal {
+                    pattern: Pattern::new(kind),
+                    amount: amount as f32,
+                    accuracy: 0.02,
+                    no_bump_scale: false,
+                });
+                t = self.next()?;
+            }
+        }
+        self.unget(t);
+        let Some(mut n) = n else {
+            let t = self.next()?;
+            if t.is(Punct::RBrace) {
+                return self.err(t.span, "A normal needs a pattern.");
+            }
+            return self.no_matching("normal", t);
+        };
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => return Ok(n),
+                TokenKind::Keyword(k) if is_transform_keyword(k) => {
+                    let (_, tr) = self.parse_transform_statement(t)?;
+                    n.transform(&tr);
+                }
+                TokenKind::Keyword(Keyword::BumpSize) => n.amount = self.parse_float()? as f32,
+                TokenKind::Keyword(Keyword::Accuracy) => n.accuracy = self.parse_float()? as f32,
+                TokenKind::Keyword(Keyword::NoBumpScale) => n.no_bump_scale = true,
+                TokenKind::Keyword(k @ (Keyword::SlopeMap | Keyword::NormalMap)) => {
+                    return self.unsupported_value(t, k.as_str());
+                }
+                TokenKind::Keyword(k) if is_pattern_modifier(k) => self.pattern_modifier(k, t, &mut n.pattern)?,
+                _ => return self.no_matching("normal", t),
+            }
+        }
+    }
+
+    fn starts_normal_list(&mut self) -> PResult<bool> {
+        Ok(self.peek()?.is_kw(Keyword::Normal))
     }
 
     /// Up to `max` list items of `checker`, `hexagon`, `brick` (colours or pigments).
@@ -443,7 +552,12 @@ impl Parser {
                     let f = self.parse_finish_body(base)?;
                     tex.layers.last_mut().expect("layer").finish = f;
                 }
-                TokenKind::Keyword(Normal) => return self.unsupported_value(t, "normal"),
+                TokenKind::Keyword(Normal) => {
+                    self.expect_open("normal")?;
+                    let base = top.normal.take();
+                    let n = self.parse_normal_body(base)?;
+                    tex.layers.last_mut().expect("layer").normal = Some(n);
+                }
                 TokenKind::Keyword(NoBumpScale) => {}
                 TokenKind::Keyword(k) if is_transform_keyword(k) => {
                     let (_, tr) = self.parse_transform_statement(t)?;
@@ -523,6 +637,7 @@ impl Parser {
                     }
                     let layer = tex.layers.into_iter().next().expect("one layer");
                     self.defaults.pigment = layer.pigment;
+                    self.defaults.normal = layer.normal;
                     self.defaults.finish = layer.finish;
                 }
                 TokenKind::Keyword(Pigment) => {
@@ -535,7 +650,11 @@ impl Parser {
                     let base = self.defaults.finish.clone();
                     self.defaults.finish = self.parse_finish_body(base)?;
                 }
-                TokenKind::Keyword(Normal) => return self.unsupported_value(t, "normal"),
+                TokenKind::Keyword(Normal) => {
+                    self.expect_open("normal")?;
+                    let base = self.defaults.normal.take();
+                    self.defaults.normal = Some(self.parse_normal_body(base)?);
+                }
                 TokenKind::Keyword(Radiosity) => {
                     // Radiosity importance only matters with radiosity, reported where it is enabled.
                     self.expect_open("radiosity")?;
@@ -546,97 +665,4 @@ impl Parser {
             }
         }
     }
-}
-
-/// Keywords that name a pattern.
-pub(super) fn is_pattern_keyword(k: Keyword) -> bool {
-    use Keyword::*;
-    matches!(
-        k,
-        Agate
-            | Aoi
-            | Average
-            | Boxed
-            | Bozo
-            | Brick
-            | Bumps
-            | Cells
-            | Checker
-            | Crackle
-            | Cubic
-            | Cylindrical
-            | DensityFile
-            | Dents
-            | Facets
-            | Function
-            | Gradient
-            | Granite
-            | Hexagon
-            | ImageMap
-            | ImagePattern
-            | Julia
-            | Leopard
-            | Magnet
-            | Mandel
-            | Marble
-            | Object
-            | Onion
-            | Pavement
-            | PigmentPattern
-            | Planar
-            | Quilted
-            | Radial
-            | Ripples
-            | Slope
-            | Spherical
-            | Spiral1
-            | Spiral2
-            | Spotted
-            | Square
-            | Tiling
-            | Triangular
-            | Waves
-            | Wood
-            | Wrinkles
-            | UvMapping
-            | BumpMap
-            | Tiles
-            | MaterialMap
-    )
-}
-
-/// Keywords that modify a pattern.
-fn is_pattern_modifier(k: Keyword) -> bool {
-    use Keyword::*;
-    matches!(
-        k,
-        Frequency
-            | Phase
-            | RampWave
-            | TriangleWave
-            | SineWave
-            | ScallopWave
-            | CubicWave
-            | PolyWave
-            | Turbulence
-            | Octaves
-            | Omega
-            | Lambda
-            | Warp
-            | NoiseGenerator
-            | PigmentMap
-            | AgateTurb
-            | BrickSize
-            | Mortar
-            | Form
-            | Metric
-            | Offset
-            | Solid
-            | Control0
-            | Control1
-            | Exponent
-            | Interior
-            | Exterior
-            | NoBumpScale
-    )
 }

@@ -1,0 +1,404 @@
+//! Pattern values as POV-Ray computes them: the point is carried through the
+//! pattern's warps and classic turbulence into pattern space, the raw
+//! pattern function is evaluated, then frequency, phase and the wave shape
+//! are applied.
+
+use crate::noise::{dnoise, dturbulence, hash3d, lcg, noise, random_table, turbulence};
+use glam::DVec3;
+use rovray_scene::{Crackle, Pattern, PatternKind, Warp, Wave};
+
+const EPS: f64 = 1e-10;
+
+/// Scene-wide pattern settings.
+pub struct PatternContext {
+    /// Noise generator of patterns that do not choose one.
+    pub noise_generator: u8,
+    /// Wave sources of `ripples` and `waves`: centre and frequency.
+    pub wave_sources: Vec<(DVec3, f64)>,
+}
+
+impl PatternContext {
+    /// Settings for a scene.
+    pub fn new(noise_generator: u8, number_of_waves: u32) -> Self {
+        let mut r: i32 = -560_851_967;
+        let wave_sources = (0..number_of_waves)
+            .map(|i| {
+                r = lcg(r);
+                let f = ((r >> 16) & 0x7FFF) as f64 * 0.000030518509476 + 0.01;
+                (dnoise(DVec3::new(i as f64, 0.0, 0.0)).normalize_or_zero(), f)
+            })
+            .collect();
+        PatternContext {
+            noise_generator,
+            wave_sources,
+        }
+    }
+
+    fn generator(&self, p: &Pattern) -> u8 {
+        p.noise_generator.unwrap_or(self.noise_generator)
+    }
+}
+
+/// `sin(2π·frac(v))` the way POV-Ray computes it.
+pub fn cycloidal(v: f64) -> f64 {
+    if v >= 0.0 {
+        ((v - v.floor()) * 50000.0 / 50000.0 * std::f64::consts::TAU).sin()
+    } else {
+        -((-(v + (-v).floor())) * 50000.0 / 50000.0 * std::f64::consts::TAU).sin()
+    }
+}
+
+fn clipd(r: f64) -> f64 {
+    if r < 0.0 {
+        1.0
+    } else if r > 1.0 {
+        0.0
+    } else {
+        1.0 - r
+    }
+}
+
+/// `c − floor(c)` with POV-Ray's FLOOR, which maps exact negative integers to 1.
+fn frac_floor(c: f64) -> f64 {
+    let f = if c >= 0.0 { c.floor() } else { -(-c).floor() - 1.0 };
+    c - f
+}
+
+/// The point in pattern space: warps in list order, then the classic
+/// turbulence unless the pattern uses it itself.
+pub fn warp_point(pattern: &Pattern, p: DVec3) -> DVec3 {
+    let mut q = p;
+    for w in &pattern.warps {
+        q = match w {
+            Warp::Transform(t) => t.inverse_point(q),
+            Warp::Turbulence(t) => q + dturbulence(q, t) * t.amount,
+        };
+    }
+    if let Some(t) = &pattern.turbulence {
+        if !pattern.kind.uses_turbulence_internally() && t.amount != DVec3::ZERO {
+            q += dturbulence(q, t) * t.amount;
+        }
+    }
+    q
+}
+
+/// Frequency, phase and wave applied to a raw value.
+pub fn shape(pattern: &Pattern, raw: f64) -> f32 {
+    let mut v = raw;
+    if pattern.frequency != 0.0 {
+        v = (v * pattern.frequency as f64 + pattern.phase as f64) % 1.00001;
+    }
+    if v < 0.0 {
+        v -= v.floor();
+    }
+    wave(pattern.wave, v) as f32
+}
+
+fn wave(w: Wave, v: f64) -> f64 {
+    match w {
+        Wave::Ramp => v,
+        Wave::Triangle => {
+            let o = v - v.floor();
+            if o >= 0.5 {
+                2.0 * (1.0 - o)
+            } else {
+                2.0 * o
+            }
+        }
+        Wave::Sine => (1.0 + cycloidal(v)) / 2.0,
+        Wave::Scallop => cycloidal(v / 2.0).abs(),
+        Wave::Cubic => v * v * (3.0 - 2.0 * v),
+        Wave::Poly(e) => v.powf(e as f64),
+    }
+}
+
+/// The pattern's value at world point `p`, and the pattern-space point
+/// (where maps of pigments or textures are evaluated).
+pub fn value(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> (f32, DVec3) {
+    let q = warp_point(pattern, p);
+    (shape(pattern, raw(ctx, pattern, q)), q)
+}
+
+/// The raw pattern function at pattern-space point `p`.
+pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
+    let gen = ctx.generator(pattern);
+    match &pattern.kind {
+        PatternKind::Checker => {
+            let k = (p.x + EPS).floor() + (p.y + EPS).floor() + (p.z + EPS).floor();
+            if (k as i64).rem_euclid(2) == 1 {
+                1.0
+            } else {
+                0.0
+            }
+        }
+        PatternKind::Hexagon => hexagon(p),
+        PatternKind::Brick { size, mortar } => brick(p, *size, *mortar),
+        PatternKind::Gradient(g) => {
+            let s = p.dot(*g);
+            if s > 1.0 {
+                s % 1.0
+            } else {
+                s
+            }
+        }
+        PatternKind::Radial => {
+            if p.x.abs() < 0.001 && p.z.abs() < 0.001 {
+                0.25
+            } else {
+                0.25 + (p.x.atan2(p.z) + std::f64::consts::PI) / std::f64::consts::TAU
+            }
+        }
+        PatternKind::Onion => p.length() % 1.0,
+        PatternKind::Leopard => {
+            let s = (p.x.sin() + p.y.sin() + p.z.sin()) / 3.0;
+            s * s
+        }
+        PatternKind::Spherical => clipd(p.length()),
+        PatternKind::Boxed => clipd(p.x.abs().max(p.y.abs()).max(p.z.abs())),
+        PatternKind::Cylindrical => clipd((p.x * p.x + p.z * p.z).sqrt()),
+        PatternKind::Planar => clipd(p.y.abs()),
+        PatternKind::Bozo | PatternKind::Bumps => noise(p, gen),
+        PatternKind::Dents => noise(p, gen).powi(3),
+        PatternKind::Wrinkles => {
+            let c = |n: f64| if gen > 1 { (2.0 * n - 0.5).clamp(0.0, 1.0) } else { n };
+            let mut sum = c(noise(p, gen));
+            let (mut scale, mut weight) = (2.0, 0.5);
+            for _ in 1..10 {
+                sum += weight * c(noise(p * scale, gen));
+                scale *= 2.0;
+                weight *= 0.5;
+            }
+            sum / 2.0
+        }
+        PatternKind::Granite => {
+            let mut sum = 0.0;
+            let mut freq = 1.0;
+            for _ in 0..6 {
+                let n = noise(p * (4.0 * freq), gen);
+                let t = if gen > 1 {
+                    (1.0 - 2.0 * n).abs().min(0.5)
+                } else {
+                    (0.5 - n).abs()
+                };
+                sum += t / freq;
+                freq *= 2.0;
+            }
+            sum
+        }
+        PatternKind::Marble => match &pattern.turbulence {
+            Some(t) => p.x + t.amount.x * turbulence(p, t, gen),
+            None => p.x,
+        },
+        PatternKind::Wood => {
+            let (qx, qy) = match &pattern.turbulence {
+                Some(t) => {
+                    let d = dturbulence(p, t);
+                    (
+                        p.x + cycloidal((p.x + d.x) * t.amount.x),
+                        p.y + cycloidal((p.y + d.y) * t.amount.y),
+                    )
+                }
+                None => (p.x, p.y),
+            };
+            (qx * qx + qy * qy).sqrt()
+        }
+        PatternKind::Agate(agate_turb) => {
+            let t = pattern.turbulence.unwrap_or_default();
+            let n = 0.5 * (cycloidal(1.3 * agate_turb * turbulence(p, &t, gen) + 1.1 * p.z) + 1.0);
+            if n < 0.0 {
+                0.0
+            } else {
+                n.min(1.0).powf(0.77)
+            }
+        }
+        PatternKind::Crackle(c) => crackle(p, c, gen),
+        PatternKind::Cells => {
+            let u = random_table();
+            u[hash3d(
+                (p.x + EPS).floor() as i64,
+                (p.y + EPS).floor() as i64,
+                (p.z + EPS).floor() as i64,
+            ) % u.len()]
+        }
+        PatternKind::Ripples => {
+            let n = ctx.wave_sources.len().max(1) as f64;
+            let (f, phase) = (pattern.frequency as f64, pattern.phase as f64);
+            let sum: f64 = ctx
+                .wave_sources
+                .iter()
+                .map(|(s, _)| {
+                    let mut d = (p - *s).length();
+                    if d == 0.0 {
+                        d = 1.0;
+                    }
+                    cycloidal(d * f + phase)
+                })
+                .sum();
+            0.5 * (1.0 + sum / n)
+        }
+        PatternKind::Waves => {
+            let n = ctx.wave_sources.len().max(1) as f64;
+            let (f, phase) = (pattern.frequency as f64, pattern.phase as f64);
+            let sum: f64 = ctx
+                .wave_sources
+                .iter()
+                .map(|(s, fi)| {
+                    let mut d = (p - *s).length();
+                    if d == 0.0 {
+                        d = 1.0;
+                    }
+                    cycloidal(d * f * fi + phase) / fi
+                })
+                .sum();
+            0.2 * (2.5 + sum / n)
+        }
+        PatternKind::Quilted(c0, c1) => {
+            let q = DVec3::new(frac_floor(p.x) - 0.5, frac_floor(p.y) - 0.5, frac_floor(p.z) - 0.5);
+            let t = q.length();
+            let t = quilt_cubic(t, *c0, *c1);
+            (q.x.abs() + q.y.abs() + q.z.abs()) * t / 3.0
+        }
+        PatternKind::Spiral1(_) | PatternKind::Spiral2(_) => 0.0,
+    }
+}
+
+/// The quilted pattern's cubic blend.
+pub fn quilt_cubic(t: f64, c0: f64, c1: f64) -> f64 {
+    let it = 1.0 - t;
+    (t * t * t + 3.0 * t * it * it * c0 + 3.0 * t * t * it * c1) * 1.154700538
+}
+
+fn hexagon(p: DVec3) -> f64 {
+    let x = p.x.abs();
+    let z = if p.z >= 0.0 { p.z } else { 5.196152424 - p.z.abs() };
+    let modulo6 = |a: f64| a - (a / 6.0).floor() * 6.0;
+    let xs = modulo6(x / 0.5);
+    let zs = modulo6(z / 0.866025404);
+    let xm = (xs.floor() as i64).rem_euclid(6);
+    let zm = (zs.floor() as i64).rem_euclid(6);
+    match xm {
+        0 | 5 => match zm {
+            0 | 5 => 0.0,
+            1 | 2 => 1.0,
+            _ => 2.0,
+        },
+        2 | 3 => match zm {
+            0 | 1 => 2.0,
+            2 | 3 => 0.0,
+            _ => 1.0,
+        },
+        _ => {
+            let mut xl = xs - xm as f64;
+            let zl = zs - zm as f64;
+            if (xm + zm) % 2 == 1 {
+                xl = 1.0 - xl;
+            }
+            if xl == 0.0 {
+                xl = 0.0001;
+            }
+            if zl / xl < 1.0 {
+                match zm {
+                    0 | 3 => 0.0,
+                    2 | 5 => 1.0,
+                    _ => 2.0,
+                }
+            } else {
+                match zm {
+                    0 | 3 => 2.0,
+                    2 | 5 => 0.0,
+                    _ => 1.0,
+                }
+            }
+        }
+    }
+}
+
+fn brick(p: DVec3, size: DVec3, mortar: f64) -> f64 {
+    let fr = |a: f64| {
+        let f = a - a.trunc();
+        if f < 0.0 {
+            f + 1.0
+        } else {
+            f
+        }
+    };
+    let f = mortar + 1e-10;
+    let (x, y, z) = (p.x + f, p.y + f, p.z + f);
+    let (mw, mh, md) = (mortar / size.x, mortar / size.y, mortar / size.z);
+    if fr(y / size.y) <= mh {
+        return 0.0;
+    }
+    let b = fr(y / (2.0 * size.y));
+    if (fr(x / size.x) <= mw && b <= 0.5)
+        || (fr(x / size.x + 0.5) <= mw && b > 0.5)
+        || (fr(z / size.z) <= md && b > 0.5)
+        || (fr(z / size.z + 0.5) <= md && b <= 0.5)
+    {
+        return 0.0;
+    }
+    1.0
+}
+
+fn crackle(p: DVec3, c: &Crackle, gen: u8) -> f64 {
+    let u = random_table();
+    let cell = |v: f64| (v - EPS).floor() as i64;
+    let (cx, cy, cz) = (cell(p.x), cell(p.y), cell(p.z));
+    let mut best = [f64::INFINITY; 3];
+    let mut closest = DVec3::ZERO;
+    for dx in -2i64..=2 {
+        for dy in -2i64..=2 {
+            for dz in -2i64..=2 {
+                if [dx, dy, dz].iter().filter(|d| d.abs() == 2).count() > 1 {
+                    continue;
+                }
+                let (i, j, k) = (cx + dx, cy + dy, cz + dz);
+                let s = hash3d(i & 4095, j & 4095, k & 4095);
+                let pt = DVec3::new(
+                    i as f64 + u[s % 32768],
+                    j as f64 + u[(s + 1) % 32768],
+                    k as f64 + u[(s + 2) % 32768],
+                );
+                let d = pt - p;
+                let dist = if c.metric == 2.0 {
+                    d.length_squared()
+                } else if c.metric == 1.0 {
+                    d.x.abs() + d.y.abs() + d.z.abs()
+                } else {
+                    d.x.abs().powf(c.metric) + d.y.abs().powf(c.metric) + d.z.abs().powf(c.metric)
+                };
+                if dist < best[0] {
+                    best = [dist, best[0], best[1]];
+                    closest = pt;
+                } else if dist < best[1] {
+                    best = [best[0], dist, best[1]];
+                } else if dist < best[2] {
+                    best[2] = dist;
+                }
+            }
+        }
+    }
+    if c.solid {
+        return noise(closest, gen).clamp(0.0, 1.0);
+    }
+    let offset = if c.metric == 2.0 {
+        c.offset * c.offset
+    } else if c.metric == 1.0 {
+        c.offset
+    } else {
+        c.offset.powf(c.metric)
+    };
+    let d: Vec<f64> = best
+        .iter()
+        .map(|&m| {
+            let m = m + offset;
+            if c.metric == 2.0 {
+                m.sqrt()
+            } else if c.metric == 1.0 {
+                m
+            } else {
+                m.powf(1.0 / c.metric)
+            }
+        })
+        .collect();
+    (c.form.x * d[0] + c.form.y * d[1] + c.form.z * d[2]).clamp(0.0, 1.0)
+}

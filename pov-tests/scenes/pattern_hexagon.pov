@@ -1,0 +1,7 @@
+// hexagon with three colours.
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 1.2, -4> look_at <0, 0.6, 0> }
+light_source { <3, 5, -5> rgb 1 }
+plane { y, 0 pigment { hexagon rgb <1, 0.3, 0.2>, rgb <0.3, 1, 0.3>, rgb <0.2, 0.3, 1> scale 0.3 } finish { ambient 0.25 } }
+sphere { <0, 0.9, 0.5>, 0.9 pigment { hexagon rgb <1, 0.3, 0.2>, rgb <0.3, 1, 0.3>, rgb <0.2, 0.3, 1> scale 0.3 } finish { ambient 0.25 phong 0.4 } }

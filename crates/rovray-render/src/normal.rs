@@ -19,6 +19,9 @@ const PYRAMID: [DVec3; 4] = [
 /// The perturbed unit normal at world point `p` for unit normal `n`.
 pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVec3 {
     let pattern = &normal.pattern;
+    if pattern.kind == PatternKind::Plain {
+        return n;
+    }
     let mut np = n;
     for w in &pattern.warps {
         if let Warp::Transform(t) = w {

@@ -55,6 +55,8 @@ impl Default for Crackle {
 /// The pattern functions rovray evaluates.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PatternKind {
+    /// No pattern (a `normal { }` with only modifiers): value 0, no perturbation.
+    Plain,
     /// `checker`: alternates 0 and 1 on unit cubes.
     Checker,
     /// `hexagon`: 0, 1, 2 on a hexagonal tiling of the xz plane.

@@ -121,7 +121,11 @@ impl Scopes {
                 };
                 let flat = a.flat_index(idx).ok_or(AssignError::BadElement)?;
                 if let Some(existing) = a.element_type() {
-                    if existing != value.type_name() && !(is_numeric(existing) && is_numeric(value.type_name())) {
+                    let unsupported = matches!(value, Value::Unsupported(_)) || existing == "unsupported value";
+                    if existing != value.type_name()
+                        && !unsupported
+                        && !(is_numeric(existing) && is_numeric(value.type_name()))
+                    {
                         return Err(AssignError::ElementType {
                             existing,
                             new: value.type_name(),

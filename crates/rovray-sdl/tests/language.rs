@@ -347,7 +347,7 @@ fn unused_declarations_built_from_unsupported_values_stay_silent() {
     let src = "#declare P = pigment { bozo }\n\
                #declare S = sky_sphere { pigment { gradient y pigment_map { [0 P] [1 P] } } }\n\
                #declare T = texture { pigment { P } } texture { pigment { P translate y } }\n\
-               #declare U = texture { pigment { rgb 1 } normal { bumps 0.4 } }\n\
+               #declare U = texture { pigment { rgb 1 } finish { irid { 0.3 } } }\n\
                #default { finish { ambient 0.2 } }\n\
                sphere { 0, 1 pigment { rgb 1 } }";
     let out = parse_text(src, "t.pov", ParseOptions::default());
@@ -356,7 +356,7 @@ fn unused_declarations_built_from_unsupported_values_stay_silent() {
     let used = format!("{src}\nsphere {{ 0, 1 texture {{ U }} }}");
     let out = parse_text(&used, "t.pov", ParseOptions::default());
     assert_eq!(out.unsupported.len(), 1);
-    assert_eq!(out.unsupported[0].message, "normal is not supported yet");
+    assert_eq!(out.unsupported[0].message, "irid is not supported yet");
 }
 
 #[test]
@@ -376,4 +376,27 @@ fn unsupported_values_in_macro_arguments_are_skipped_whole() {
     let out = parse_text(src, "t.pov", ParseOptions::default());
     assert!(out.result.is_ok(), "{:?}", out.result.err());
     assert!(out.unsupported.is_empty());
+}
+
+#[test]
+fn a_macro_value_is_bound_before_the_next_directive_even_when_unsupported() {
+    let src = "#macro Mk(N)\n  torus { 1, 0.2 }\n#end\n#declare M = Mk(3)\n#ifdef (M) #debug \"defined\" #end";
+    assert_eq!(debug(src), "defined");
+}
+
+#[test]
+fn array_elements_stand_anywhere_an_identifier_does() {
+    let src = "#declare O = array[2] { sphere { 0, 1 }, sphere { x, 2 } }\n\
+               #declare P = array[1] { pigment { rgb 1 } }\n\
+               object { O[1] pigment { P[0] } }\n\
+               #declare C = array[2] { rgb <1,0,0>, rgb <0,1,0> }\n\
+               sphere { 0, 1 pigment { C[1] } }\n\
+               #declare S = array[1] { \"ab\" }\n\
+               #debug concat(S[0], \"c\")";
+    let out = parse_text(src, "t.pov", ParseOptions::default());
+    if let Err(d) = &out.result {
+        panic!("{}", d.render(&out.sources));
+    }
+    assert_eq!(out.debug_output, "abc");
+    assert_eq!(out.result.unwrap().objects.len(), 2);
 }

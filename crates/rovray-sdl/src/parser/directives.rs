@@ -471,23 +471,29 @@ impl Parser {
             return self.expected("'='", eq);
         }
         let at = self.nesting();
-        let (value, numeric) = match self.with_directives_blocked(|p| p.parse_rvalue()) {
+        // The value's first token is read with directives running (a value may
+        // start with `#if`); after that they wait until the value is bound.
+        let first = self.next_expanded();
+        let (value, numeric) = match first.and_then(|t| {
+            self.unget(t);
+            self.with_directives_blocked(|p| p.parse_rvalue())
+        }) {
             Ok(v) => v,
             Err(d) if d.kind == crate::diagnostic::Kind::Unsupported => {
                 // The identifier holds the problem; only a later use reports it.
                 self.resync(at)?;
-                while self.with_directives_blocked(|p| p.peek())?.is_kw(Keyword::Texture) {
+                while self.with_directives_blocked_at(at, |p| p.peek())?.is_kw(Keyword::Texture) {
                     self.next()?;
                     self.expect_open("texture")?;
                     self.skip_balanced()?;
                 }
-                self.with_directives_blocked(|p| p.accept(Punct::Semicolon))?;
+                self.with_directives_blocked_at(at, |p| p.accept(Punct::Semicolon))?;
                 (Value::Unsupported(Rc::new(*d)), false)
             }
             Err(d) => return Err(d),
         };
         if numeric {
-            let semi = self.with_directives_blocked(|p| p.next())?;
+            let semi = self.with_directives_blocked_at(at, |p| p.next())?;
             if !semi.is(Punct::Semicolon) {
                 if self.version.has(rovray_scene::Behaviour::DeclareSemicolonRequired) {
                     return Err(self.diag(
@@ -506,7 +512,7 @@ impl Parser {
                 self.unget(semi);
             }
         } else {
-            self.with_directives_blocked(|p| p.accept(Punct::Semicolon))?;
+            self.with_directives_blocked_at(at, |p| p.accept(Punct::Semicolon))?;
         }
         match index {
             Some(idx) => {

@@ -183,7 +183,6 @@ impl Parser {
             TokenKind::Keyword(k) => is_string_function(k),
             TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
                 Some(Value::Str(_)) => true,
-                Some(Value::Array(a)) => a.element_type() == Some("string"),
                 _ => false,
             },
             _ => false,
@@ -310,7 +309,7 @@ impl Parser {
     }
 
     fn parse_primary(&mut self) -> PResult<Num> {
-        let t = self.next()?;
+        let t = self.next_expanded()?;
         match t.kind {
             TokenKind::Number(x) => Ok(Num::float(x)),
             TokenKind::Punct(Punct::LParen) => {
@@ -321,16 +320,6 @@ impl Parser {
             TokenKind::Punct(Punct::Lt) => self.with_directives_enabled(|p| p.parse_vector_literal(t)),
             TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
                 Some(Value::Num(n)) => Ok(n),
-                Some(Value::Array(_)) => {
-                    let v = self.array_element(sym, t)?;
-                    match v {
-                        Value::Num(n) => Ok(n),
-                        other => self.err(
-                            t.span,
-                            format!("Expected 'numeric expression', {} found instead", other.type_name()),
-                        ),
-                    }
-                }
                 _ => self.expected("'numeric expression'", t),
             },
             TokenKind::Keyword(k) => self.keyword_primary(k, t),
@@ -384,7 +373,7 @@ impl Parser {
         match t.kind {
             TokenKind::Number(_) => true,
             TokenKind::Punct(Punct::LParen | Punct::Plus | Punct::Minus | Punct::Bang | Punct::Lt) => true,
-            TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(_) | Value::Array(_))),
+            TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(_))),
             TokenKind::Keyword(k) => super::functions::is_numeric_keyword(k),
             _ => false,
         }
@@ -425,25 +414,10 @@ impl Parser {
         Ok(idx)
     }
 
-    /// The element `A[...]` whose identifier token `name` was just read.
-    pub(super) fn array_element(&mut self, sym: crate::intern::Sym, name: Tok) -> PResult<Value> {
-        let idx = self.subscripts(sym, name)?;
-        let Some(Value::Array(a)) = self.scopes.lookup(sym) else {
-            return self.expected("'array identifier'", name);
-        };
-        let flat = a
-            .flat_index(&idx)
-            .ok_or_else(|| self.diag(Diagnostic::error(name.span, "Array subscript out of range")))?;
-        match &a.elems[flat] {
-            Some(v) => Ok(v.clone()),
-            None => self.err(name.span, "Attempt to access uninitialized array element."),
-        }
-    }
-
     /// The right-hand side of `#declare`, a macro argument or an array item.
     /// Returns the value and whether it was numeric (for the `;` rule).
     pub(super) fn parse_rvalue(&mut self) -> PResult<(Value, bool)> {
-        let t = self.next()?;
+        let t = self.next_expanded()?;
         match t.kind {
             TokenKind::Keyword(k) if is_colour_keyword(k) => {
                 self.unget(t);
@@ -472,20 +446,6 @@ impl Parser {
                     self.unget(t);
                     Ok((Value::Str(self.parse_string()?.into()), false))
                 }
-                Some(Value::Array(_)) => {
-                    let next = self.peek()?;
-                    if !next.is(Punct::LBracket) {
-                        return Ok((self.scopes.lookup(sym).cloned().expect("array"), false));
-                    }
-                    let v = self.array_element(sym, t)?;
-                    match v {
-                        Value::Num(n) => {
-                            self.primed = Some((n, t.span));
-                            self.numeric_rvalue()
-                        }
-                        other => Ok((other, false)),
-                    }
-                }
                 Some(v) => Ok((v, false)),
             },
             _ => {
@@ -508,7 +468,7 @@ impl Parser {
             self.unget(t);
             return Ok(MacroArg::Value(self.parse_rvalue()?.0));
         };
-        let Some(value) = self.scopes.lookup(sym).cloned() else {
+        if self.scopes.lookup(sym).is_none() {
             let next = self.peek()?;
             if next.is(Punct::Comma) || next.is(Punct::RParen) {
                 return self.err(
@@ -517,36 +477,16 @@ impl Parser {
                 );
             }
             return self.expected("'numeric expression'", t);
-        };
-        if let Value::Array(_) = value {
-            if self.peek()?.is(Punct::LBracket) {
-                let idx = self.subscripts(sym, t)?;
-                let next = self.peek()?;
-                let place = self.scopes.find(sym).expect("declared");
-                let place = Place {
-                    index: Some(idx),
-                    ..place
-                };
-                if next.is(Punct::Comma) || next.is(Punct::RParen) {
-                    if self.scopes.get(&place).is_none() {
-                        return self.err(t.span, "Attempt to access uninitialized array element.");
-                    }
-                    return Ok(MacroArg::Ref(place));
-                }
-                let v = self.scopes.get(&place).cloned();
-                return match v {
-                    Some(Value::Num(n)) => {
-                        self.primed = Some((n, t.span));
-                        Ok(MacroArg::Value(self.numeric_rvalue()?.0))
-                    }
-                    Some(other) => Ok(MacroArg::Value(other)),
-                    None => self.err(t.span, "Attempt to access uninitialized array element."),
-                };
-            }
         }
         let next = self.peek()?;
         if next.is(Punct::Comma) || next.is(Punct::RParen) {
-            return Ok(MacroArg::Ref(self.scopes.find(sym).expect("declared")));
+            if let Some(element) = self.element_place(sym) {
+                return Ok(MacroArg::Ref(element));
+            }
+            return match self.scopes.find(sym) {
+                Some(place) => Ok(MacroArg::Ref(place)),
+                None => self.expected("'numeric expression'", t),
+            };
         }
         self.unget(t);
         Ok(MacroArg::Value(self.parse_rvalue()?.0))
@@ -642,7 +582,7 @@ impl Parser {
 
     /// A string expression, with escape sequences decoded.
     pub(super) fn parse_string(&mut self) -> PResult<String> {
-        let t = self.next()?;
+        let t = self.next_expanded()?;
         match t.kind {
             TokenKind::Str(i) => {
                 let raw = self.sources.get(t.span.file).strings[i as usize].clone();
@@ -651,10 +591,6 @@ impl Parser {
             TokenKind::Keyword(k) if is_string_function(k) => self.string_function(k, t),
             TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
                 Some(Value::Str(s)) => Ok(s.to_string()),
-                Some(Value::Array(_)) => match self.array_element(sym, t)? {
-                    Value::Str(s) => Ok(s.to_string()),
-                    _ => self.expected("'string expression'", t),
-                },
                 _ => self.expected("'string expression'", t),
             },
             _ => self.expected("'string expression'", t),

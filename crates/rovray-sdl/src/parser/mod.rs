@@ -137,6 +137,11 @@ pub struct Parser {
     skipping: bool,
     /// A value already evaluated that the next primary expression starts with.
     primed: Option<(crate::value::Num, rovray_scene::Span)>,
+    /// Array elements resolved at token level: hidden identifiers bound to
+    /// the element's value, with the element's place (for by-reference
+    /// macro arguments). A small ring, reused.
+    element_slots: Vec<(crate::intern::Sym, crate::symbols::Place)>,
+    next_element_slot: usize,
     /// Text written by `#debug`.
     debug_output: String,
     /// Whether `#debug` text also goes to stderr as it is produced.
@@ -195,6 +200,8 @@ impl Parser {
             group_depth: 0,
             skipping: false,
             primed: None,
+            element_slots: Vec::new(),
+            next_element_slot: 0,
             debug_output: String::new(),
             echo_debug: false,
         }

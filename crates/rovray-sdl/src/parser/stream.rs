@@ -330,6 +330,19 @@ impl Parser {
         r
     }
 
+    /// Runs `f` with directives disabled at nesting `at` (a declaration's own
+    /// level, when reading may still be inside a macro body its value came from).
+    pub(super) fn with_directives_blocked_at<T>(
+        &mut self,
+        at: Nesting,
+        f: impl FnOnce(&mut Self) -> PResult<T>,
+    ) -> PResult<T> {
+        let saved = self.directive_block.replace(at);
+        let r = f(self);
+        self.directive_block = saved;
+        r
+    }
+
     /// Runs `f` with directives enabled again (inside `< >` vector literals).
     pub(super) fn with_directives_enabled<T>(&mut self, f: impl FnOnce(&mut Self) -> PResult<T>) -> PResult<T> {
         let saved = self.directive_block.take();
@@ -381,7 +394,18 @@ impl Parser {
                     }
                 }
                 TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
-                    Some(Value::Macro(m)) => {
+                    Some(Value::Array(_)) => {
+                        let next = self.next()?;
+                        self.unget(next);
+                        if !next.is(Punct::LBracket) {
+                            return Ok(tok);
+                        }
+                        return self.resolve_element(sym, tok);
+                    }
+                    // Where directives are held back (the top level of a
+                    // declaration's value) macro calls are too; the
+                    // expression parser expands them where a value starts.
+                    Some(Value::Macro(m)) if !self.directives_blocked() => {
                         let m = m.clone();
                         self.invoke_macro(m, tok)?;
                     }
@@ -396,7 +420,10 @@ impl Parser {
                             self.interner.name(sym),
                             self.sources.describe(d.span)
                         ));
-                        return Err(self.diag(use_site));
+                        let err = self.diag(use_site);
+                        // Skip what belongs to the use: a call's arguments, subscripts, a member.
+                        self.while_skipping(|p| p.skip_use_suffix())?;
+                        return Err(err);
                     }
                     _ => return Ok(tok),
                 },
@@ -413,9 +440,108 @@ impl Parser {
         r
     }
 
+    /// Reads the subscripts after array identifier `tok` and returns one
+    /// token standing for the element, as POV-Ray's tokenizer does.
+    fn resolve_element(&mut self, sym: crate::intern::Sym, tok: Tok) -> PResult<Tok> {
+        let idx = self.subscripts(sym, tok)?;
+        let Some(place) = self.scopes.find(sym) else {
+            return self.expected("'array identifier'", tok);
+        };
+        let place = crate::symbols::Place { index: Some(idx), ..place };
+        let Some(value) = self.scopes.get(&place).cloned() else {
+            return self.err(tok.span, "Attempt to access uninitialized array element.");
+        };
+        const SLOTS: usize = 64;
+        let slot = self.next_element_slot % SLOTS;
+        self.next_element_slot += 1;
+        let hidden = if slot < self.element_slots.len() {
+            self.element_slots[slot].0
+        } else {
+            let name = format!("{}[]#{slot}", self.interner.name(sym));
+            let h = self.interner.intern(&name);
+            self.element_slots.push((h, place.clone()));
+            h
+        };
+        self.element_slots[slot].1 = place;
+        self.scopes.set_global(hidden, value);
+        Ok(Tok { kind: TokenKind::Ident(hidden), ..tok })
+    }
+
+    /// The array element a hidden element identifier stands for.
+    pub(super) fn element_place(&self, sym: crate::intern::Sym) -> Option<crate::symbols::Place> {
+        self.element_slots.iter().find(|(h, _)| *h == sym).map(|(_, p)| p.clone())
+    }
+
+    /// Skips `( … )`, `[ … ]` and `.member` directly after an identifier.
+    fn skip_use_suffix(&mut self) -> PResult<()> {
+        loop {
+            let t = self.next()?;
+            let (open, close) = match t.kind {
+                TokenKind::Punct(Punct::LParen) => (Punct::LParen, Punct::RParen),
+                TokenKind::Punct(Punct::LBracket) => (Punct::LBracket, Punct::RBracket),
+                TokenKind::Punct(Punct::Dot) => {
+                    self.next()?;
+                    continue;
+                }
+                _ => {
+                    self.unget(t);
+                    return Ok(());
+                }
+            };
+            let mut depth = 1;
+            while depth > 0 {
+                let x = self.next()?;
+                if x.is(open) {
+                    depth += 1;
+                } else if x.is(close) {
+                    depth -= 1;
+                } else if x.kind == TokenKind::Eof {
+                    self.unget(x);
+                    return Ok(());
+                }
+            }
+        }
+    }
+
+    /// The next token, expanding a macro call even where directives are held back.
+    pub(super) fn next_expanded(&mut self) -> PResult<Tok> {
+        loop {
+            let t = self.next()?;
+            if let TokenKind::Ident(sym) = t.kind {
+                if let Some(Value::Macro(m)) = self.scopes.lookup(sym) {
+                    let m = m.clone();
+                    self.invoke_macro(m, t)?;
+                    continue;
+                }
+            }
+            return Ok(t);
+        }
+    }
+
     /// Gives a token back; the next `next()` returns it again.
     pub(super) fn unget(&mut self, tok: Tok) {
-        let processed = !tok.is(Punct::Hash);
+        // Brackets are counted when read; giving one back uncounts it so the
+        // nesting always describes the tokens actually consumed.
+        let processed = match tok.kind {
+            TokenKind::Punct(Punct::Hash) => false,
+            TokenKind::Punct(Punct::LBrace) => {
+                self.brace_depth -= 1;
+                false
+            }
+            TokenKind::Punct(Punct::RBrace) => {
+                self.brace_depth += 1;
+                false
+            }
+            TokenKind::Punct(Punct::LParen | Punct::LBracket) => {
+                self.group_depth -= 1;
+                false
+            }
+            TokenKind::Punct(Punct::RParen | Punct::RBracket) => {
+                self.group_depth += 1;
+                false
+            }
+            _ => true,
+        };
         self.pushback.push(Pending { tok, processed });
     }
 

@@ -102,6 +102,16 @@ fn default_colour_map(kind: &PatternKind) -> BlendMap<Rgbft> {
     BlendMap { entries }
 }
 
+/// A normal without a pattern: perturbs nothing until a pattern is given.
+fn plain_normal() -> Normal {
+    Normal {
+        pattern: Pattern::new(PatternKind::Plain),
+        amount: 0.5,
+        accuracy: 0.02,
+        no_bump_scale: false,
+    }
+}
+
 /// How many list items a list pattern takes (`checker a, b`).
 fn list_size(kind: &PatternKind) -> usize {
     match kind {
@@ -245,29 +255,20 @@ impl Parser {
                 if list_size(&kind) > 0 && self.starts_normal_list()? {
                     return Err(self.diag(Diagnostic::unsupported(t.span, "normal lists")));
                 }
-                let mut amount = 0.5;
+                // A new pattern keeps the amount of the normal it starts from.
+                let mut normal = n.take().unwrap_or_else(plain_normal);
+                normal.pattern = Pattern::new(kind);
                 self.opt_comma()?;
                 let next = self.peek()?;
                 if self.starts_expression(next) {
-                    amount = self.parse_float()?;
+                    normal.amount = self.parse_float()? as f32;
                 }
-                n = Some(Normal {
-                    pattern: Pattern::new(kind),
-                    amount: amount as f32,
-                    accuracy: 0.02,
-                    no_bump_scale: false,
-                });
+                n = Some(normal);
                 t = self.next()?;
             }
         }
         self.unget(t);
-        let Some(mut n) = n else {
-            let t = self.next()?;
-            if t.is(Punct::RBrace) {
-                return self.err(t.span, "A normal needs a pattern.");
-            }
-            return self.no_matching("normal", t);
-        };
+        let mut n = n.unwrap_or_else(plain_normal);
         loop {
             let t = self.next()?;
             match t.kind {

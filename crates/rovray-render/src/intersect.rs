@@ -13,12 +13,18 @@ use rovray_scene::CsgOp;
 pub struct Hit {
     /// Distance along the ray.
     pub t: f64,
-    /// Outward unit normal of the leaf's surface (before `inverse`).
-    pub normal: DVec3,
-    /// The leaf's material.
-    pub material: u32,
-    /// The leaf is inverted (its normal points inwards).
-    pub inverse: bool,
+    /// Index of the leaf hit.
+    pub leaf: u32,
+    /// Which part of the primitive was hit (for its normal).
+    pub kind: u8,
+}
+
+impl Hit {
+    /// The leaf's outward unit normal at the hit (before `inverse`).
+    pub fn normal(&self, scene: &PreparedScene, p: DVec3) -> DVec3 {
+        let l = &scene.leaves[self.leaf as usize];
+        l.prim.normal(p, self.kind, l.transform.as_deref())
+    }
 }
 
 fn skipped(scene: &PreparedScene, leaf: &Leaf, kind: RayKind) -> bool {
@@ -31,12 +37,15 @@ fn skipped(scene: &PreparedScene, leaf: &Leaf, kind: RayKind) -> bool {
 }
 
 /// Whether world point `p` is inside `node`.
-pub fn inside(node: &Node, p: DVec3) -> bool {
+pub fn inside(scene: &PreparedScene, node: &Node, p: DVec3) -> bool {
     match node {
-        Node::Leaf(l) => l.prim.inside(p, l.transform.as_deref()) != l.inverse,
+        Node::Leaf(i) => {
+            let l = &scene.leaves[*i as usize];
+            l.prim.inside(p, l.transform.as_deref()) != l.inverse
+        }
         Node::Csg { op, children } => match op {
-            CsgOp::Union | CsgOp::Merge => children.iter().any(|c| inside(c, p)),
-            CsgOp::Intersection => children.iter().all(|c| inside(c, p)),
+            CsgOp::Union | CsgOp::Merge => children.iter().any(|c| inside(scene, c, p)),
+            CsgOp::Intersection => children.iter().all(|c| inside(scene, c, p)),
         },
     }
 }
@@ -51,7 +60,8 @@ pub fn all_hits(
     prim_scratch: &mut Vec<crate::shapes::PrimHit>,
 ) {
     match node {
-        Node::Leaf(l) => {
+        Node::Leaf(i) => {
+            let l = &scene.leaves[*i as usize];
             if skipped(scene, l, kind) {
                 return;
             }
@@ -59,9 +69,8 @@ pub fn all_hits(
             l.prim.intersect(ray, l.transform.as_deref(), prim_scratch);
             out.extend(prim_scratch.iter().map(|h| Hit {
                 t: h.t,
-                normal: h.normal,
-                material: l.material,
-                inverse: l.inverse,
+                leaf: *i,
+                kind: h.kind,
             }));
         }
         Node::Csg { op, children } => {
@@ -77,8 +86,8 @@ pub fn all_hits(
                     let p = ray.at(h.t);
                     let others = children.iter().enumerate().filter(|&(j, _)| j != i);
                     let keep = match op {
-                        CsgOp::Intersection => others.clone().all(|(_, c)| inside(c, p)),
-                        _ => !others.clone().any(|(_, c)| inside(c, p)),
+                        CsgOp::Intersection => others.clone().all(|(_, c)| inside(scene, c, p)),
+                        _ => !others.clone().any(|(_, c)| inside(scene, c, p)),
                     };
                     if keep {
                         out[w] = h;

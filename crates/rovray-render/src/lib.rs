@@ -12,6 +12,7 @@ mod normal;
 pub mod output;
 mod pattern;
 mod pigment;
+mod polysolv;
 mod prepare;
 mod ray;
 mod shapes;

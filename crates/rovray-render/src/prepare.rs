@@ -36,8 +36,8 @@ pub struct Leaf {
 
 /// A node of an object tree.
 pub enum Node {
-    /// A primitive.
-    Leaf(Leaf),
+    /// A primitive: index into [`PreparedScene::leaves`].
+    Leaf(u32),
     /// A CSG operation over children.
     Csg {
         /// The operation.
@@ -61,6 +61,8 @@ pub struct Root {
 pub struct PreparedScene {
     /// Top-level objects.
     pub roots: Vec<Root>,
+    /// Every primitive of every object.
+    pub leaves: Vec<Leaf>,
     /// Materials referenced by leaves.
     pub materials: Vec<Material>,
     /// Interiors, deduplicated by identity (shared interiors stay shared).
@@ -70,6 +72,7 @@ pub struct PreparedScene {
 }
 
 struct Builder {
+    leaves: Vec<Leaf>,
     materials: Vec<Material>,
     interiors: Vec<Interior>,
     interior_ids: HashMap<*const Interior, usize>,
@@ -99,12 +102,7 @@ impl Builder {
             }),
             Shape::Light(_) => None,
             shape => {
-                let prim = match *shape {
-                    Shape::Sphere { centre, radius } => Primitive::Sphere { centre, radius },
-                    Shape::Box { min, max } => Primitive::Box { min, max },
-                    Shape::Plane { normal, distance } => Primitive::Plane { normal, distance },
-                    _ => unreachable!("handled above"),
-                };
+                let (prim, transform) = Primitive::from_shape(shape, o.transform.as_ref())?;
                 let texture = o.texture.clone().unwrap_or_default();
                 let opaque = !texture.may_be_transparent();
                 let interior = self.interior(&o.interior);
@@ -115,21 +113,23 @@ impl Builder {
                     flags: o.flags,
                     opaque,
                 });
-                Some(Node::Leaf(Leaf {
+                self.leaves.push(Leaf {
                     prim,
-                    transform: o.transform.map(Box::new),
+                    transform: transform.map(Box::new),
                     inverse: o.flags.inverse,
                     material: self.materials.len() as u32 - 1,
-                }))
+                });
+                Some(Node::Leaf(self.leaves.len() as u32 - 1))
             }
         }
     }
 }
 
 /// World bounds of a node (None when some part is unbounded and matters).
-pub fn node_bounds(n: &Node) -> Option<(DVec3, DVec3)> {
+pub fn node_bounds(leaves: &[Leaf], n: &Node) -> Option<(DVec3, DVec3)> {
     match n {
-        Node::Leaf(l) => {
+        Node::Leaf(i) => {
+            let l = &leaves[*i as usize];
             if l.inverse {
                 return None;
             }
@@ -140,7 +140,7 @@ pub fn node_bounds(n: &Node) -> Option<(DVec3, DVec3)> {
             match op {
                 CsgOp::Union | CsgOp::Merge => {
                     for c in children {
-                        let b = node_bounds(c)?;
+                        let b = node_bounds(leaves, c)?;
                         acc = Some(match acc {
                             None => b,
                             Some(a) => (a.0.min(b.0), a.1.max(b.1)),
@@ -149,7 +149,7 @@ pub fn node_bounds(n: &Node) -> Option<(DVec3, DVec3)> {
                 }
                 CsgOp::Intersection => {
                     for c in children {
-                        if let Some(b) = node_bounds(c) {
+                        if let Some(b) = node_bounds(leaves, c) {
                             acc = Some(match acc {
                                 None => b,
                                 Some(a) => (a.0.max(b.0), a.1.min(b.1)),
@@ -167,6 +167,7 @@ impl PreparedScene {
     /// Prepares the objects of `scene`.
     pub fn new(scene: &Scene) -> Self {
         let mut b = Builder {
+            leaves: Vec::new(),
             materials: Vec::new(),
             interiors: Vec::new(),
             interior_ids: HashMap::new(),
@@ -175,13 +176,14 @@ impl PreparedScene {
         for o in &scene.objects {
             if let Some(node) = b.node(o) {
                 let interior = b.interior(&o.interior);
-                let bounds = node_bounds(&node);
+                let bounds = node_bounds(&b.leaves, &node);
                 roots.push(Root { node, bounds, interior });
             }
         }
         let s = &scene.settings;
         PreparedScene {
             roots,
+            leaves: b.leaves,
             materials: b.materials,
             interiors: b.interiors,
             patterns: crate::pattern::PatternContext::new(s.noise_generator, s.number_of_waves),

@@ -144,7 +144,7 @@ impl<'a> Tracer<'a> {
                     continue;
                 }
             }
-            if inside(&root.node, p) {
+            if inside(self.prepared, &root.node, p) {
                 s.push(root.interior);
             }
         }
@@ -202,10 +202,12 @@ impl<'a> Tracer<'a> {
         let settings = &self.scene.settings;
         let d = ray.direction;
         let p = ray.at(hit.t);
-        let outward = if hit.inverse { -hit.normal } else { hit.normal };
+        let leaf = &prepared.leaves[hit.leaf as usize];
+        let raw = hit.normal(prepared, p);
+        let outward = if leaf.inverse { -raw } else { raw };
         let from_inside = outward.dot(d) > 0.0;
         let n = if from_inside { -outward } else { outward };
-        let mat = &prepared.materials[hit.material as usize];
+        let mat = &prepared.materials[leaf.material as usize];
         let texture = match (&mat.interior_texture, from_inside) {
             (Some(t), true) => t.clone(),
             _ => mat.texture.clone(),
@@ -393,7 +395,7 @@ impl<'a> Tracer<'a> {
         top_finish: &Finish,
     ) -> (TraceColour, bool, Rgb) {
         let iors = &self.prepared.interiors;
-        let mat = &self.prepared.materials[hit.material as usize];
+        let mat = &self.prepared.materials[self.prepared.leaves[hit.leaf as usize].material as usize];
         let id = mat.interior;
         let atm = self.scene.settings.ior as f64;
         let ior = iors[id].ior as f64;
@@ -534,13 +536,17 @@ impl<'a> Tracer<'a> {
             ) else {
                 return colour;
             };
-            let mat = &prepared.materials[hit.material as usize];
+            let mat = &prepared.materials[prepared.leaves[hit.leaf as usize].material as usize];
             if mat.opaque {
                 return Rgb::BLACK;
             }
             let q = ray.at(hit.t);
             let interior = &prepared.interiors[mat.interior];
-            let cos = hit.normal.dot(l).abs();
+            let cos = if interior.caustics != 0.0 {
+                hit.normal(prepared, q).dot(l).abs()
+            } else {
+                0.0
+            };
             for layer in &mat.texture.layers {
                 let c = pigment::evaluate(&prepared.patterns, &layer.pigment, q);
                 colour *= c.transmittance();

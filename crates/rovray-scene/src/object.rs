@@ -48,6 +48,66 @@ pub enum Shape {
         /// Distance from the origin along the normal.
         distance: f64,
     },
+    /// `cylinder { apex, base, radius }`: the first point is the apex.
+    Cylinder {
+        /// First point (z = 1 in the cylinder's own space).
+        apex: DVec3,
+        /// Second point (z = 0).
+        base: DVec3,
+        /// Radius.
+        radius: f64,
+        /// `open`: no caps.
+        open: bool,
+    },
+    /// `cone { apex, apex_radius, base, base_radius }` as written.
+    Cone {
+        /// First point.
+        apex: DVec3,
+        /// Radius at the first point.
+        apex_radius: f64,
+        /// Second point.
+        base: DVec3,
+        /// Radius at the second point.
+        base_radius: f64,
+        /// `open`: no caps.
+        open: bool,
+    },
+    /// `disc { centre, normal, radius [, hole] }`.
+    Disc {
+        /// Centre.
+        centre: DVec3,
+        /// Unit normal.
+        normal: DVec3,
+        /// Outer radius.
+        radius: f64,
+        /// Hole radius.
+        hole: f64,
+    },
+    /// `torus { major, minor }` in the xz plane.
+    Torus {
+        /// Major radius.
+        major: f64,
+        /// Minor radius.
+        minor: f64,
+        /// Solve with Sturm sequences.
+        sturm: bool,
+    },
+    /// `quadric`: `a x² + b y² + c z² + d xy + e xz + f yz + g x + h y + i z + j`,
+    /// coefficients in that order, in world space (transformations are absorbed).
+    Quadric {
+        /// The ten coefficients.
+        coeffs: [f64; 10],
+    },
+    /// `poly`, `cubic`, `quartic`, `polynomial`: coefficients of the
+    /// monomials in POV-Ray's order (descending powers of x, then y, then z).
+    Poly {
+        /// Order (2..=35).
+        order: u32,
+        /// (order+1)(order+2)(order+3)/6 coefficients.
+        coeffs: Vec<f64>,
+        /// Solve with Sturm sequences.
+        sturm: bool,
+    },
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.
@@ -178,6 +238,7 @@ impl Object {
                 }
             }
             Shape::Light(light) => light.transform(t),
+            Shape::Quadric { coeffs } => *coeffs = transform_quadric(coeffs, t),
             _ => self.compose(t),
         }
     }
@@ -194,7 +255,61 @@ impl Object {
                     c.invert();
                 }
             }
+            Shape::Quadric { coeffs } => {
+                // POV-Ray negates a quadric's coefficients (flipping its
+                // gradient normal too) and also toggles the flag.
+                for c in coeffs.iter_mut() {
+                    *c = -*c;
+                }
+                self.flags.inverse = !self.flags.inverse;
+            }
             _ => self.flags.inverse = !self.flags.inverse,
         }
     }
+}
+
+/// A quadric's coefficients after a transformation: with the quadric as an
+/// upper-triangular 4×4 matrix Q (row-vector convention), Q' = Mi·Q·Miᵀ.
+fn transform_quadric(c: &[f64; 10], t: &Transform) -> [f64; 10] {
+    let [a2x, a2y, a2z, axy, axz, ayz, ax, ay, az, a0] = *c;
+    let q = [
+        [a2x, axy, axz, ax],
+        [0.0, a2y, ayz, ay],
+        [0.0, 0.0, a2z, az],
+        [0.0, 0.0, 0.0, a0],
+    ];
+    // POV-Ray's row-vector inverse matrix is the transpose of glam's.
+    let mut mi = [[0.0; 4]; 4];
+    for (i, row) in mi.iter_mut().enumerate() {
+        let col = t.inverse.col(i);
+        *row = [col.x, col.y, col.z, col.w];
+    }
+    let mul = |a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]| {
+        let mut r = [[0.0; 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                r[i][j] = a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j];
+            }
+        }
+        r
+    };
+    let mut mit = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            mit[i][j] = mi[j][i];
+        }
+    }
+    let m = mul(&mul(&mi, &q), &mit);
+    [
+        m[0][0],
+        m[1][1],
+        m[2][2],
+        m[0][1] + m[1][0],
+        m[0][2] + m[2][0],
+        m[1][2] + m[2][1],
+        m[0][3] + m[3][0],
+        m[1][3] + m[3][1],
+        m[2][3] + m[3][2],
+        m[3][3],
+    ]
 }

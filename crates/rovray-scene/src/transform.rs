@@ -80,8 +80,14 @@ impl Transform {
 
     /// Rotation about `axis` (any length) by `degrees`, as `vaxis_rotate`.
     pub fn axis_rotation(axis: DVec3, degrees: f64) -> Self {
-        let a = axis.normalize_or_zero();
-        let (s, c) = (degrees.to_radians()).sin_cos();
+        Self::axis_rotation_radians(axis, degrees.to_radians())
+    }
+
+    /// Rotation about `axis` (any length) by `radians`.
+    pub fn axis_rotation_radians(axis: DVec3, radians: f64) -> Self {
+        let len = axis.length();
+        let a = if len > 0.0 { axis * (1.0 / len) } else { DVec3::ZERO };
+        let (s, c) = radians.sin_cos();
         let (x, y, z) = (a.x, a.y, a.z);
         let cc = 1.0 - c;
         // Rows of POV-Ray's row-vector matrix become columns here.
@@ -130,6 +136,22 @@ impl Transform {
             matrix: self.inverse,
             inverse: self.matrix,
         }
+    }
+
+    /// POV-Ray's `Compute_Coordinate_Transform`: local z = 0..1 along the unit
+    /// vector `up` from `origin`, local x and y scaled by `radius` (cylinders,
+    /// cones, discs).
+    pub fn coordinate_frame(origin: DVec3, up: DVec3, radius: f64, length: f64) -> Self {
+        let scale = Transform::scaling(DVec3::new(radius, radius, length));
+        let mut up = up;
+        let axis = if up.z.abs() > 1.0 - 1e-10 {
+            up.z = if up.z > 0.0 { 1.0 } else { -1.0 };
+            DVec3::X
+        } else {
+            DVec3::new(-up.y, up.x, 0.0)
+        };
+        let rotation = Transform::axis_rotation_radians(axis, up.z.acos());
+        scale.then(&rotation).then(&Transform::translation(origin))
     }
 
     /// Maps a point local → world.

@@ -278,12 +278,12 @@ fn runaway_recursion_is_an_error_not_a_crash() {
 
 #[test]
 fn unsupported_features_are_named_not_syntax_errors() {
-    let out = parse_text("torus { 1, 0.25 } sphere { 0, 1 }", "t.pov", ParseOptions::default());
+    let out = parse_text("superellipsoid { <1, 1> } sphere { 0, 1 }", "t.pov", ParseOptions::default());
     let scene = out.result.expect("valid scene");
     assert_eq!(scene.objects.len(), 1);
     assert_eq!(out.unsupported.len(), 1);
     assert_eq!(out.unsupported[0].kind, Kind::Unsupported);
-    assert_eq!(out.unsupported[0].message, "torus is not supported yet");
+    assert_eq!(out.unsupported[0].message, "superellipsoid is not supported yet");
 }
 
 #[test]
@@ -303,7 +303,7 @@ fn unsupported_declarations_only_count_when_used() {
     assert!(out.result.is_ok());
     assert!(out.unsupported.is_empty());
     let out = parse_text(
-        "#declare N = torus { 1, 0.2 } object { N }",
+        "#declare N = superellipsoid { <1, 1> } object { N }",
         "t.pov",
         ParseOptions::default(),
     );

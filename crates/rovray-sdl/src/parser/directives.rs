@@ -482,7 +482,10 @@ impl Parser {
             Err(d) if d.kind == crate::diagnostic::Kind::Unsupported => {
                 // The identifier holds the problem; only a later use reports it.
                 self.resync(at)?;
-                while self.with_directives_blocked_at(at, |p| p.peek())?.is_kw(Keyword::Texture) {
+                while self
+                    .with_directives_blocked_at(at, |p| p.peek())?
+                    .is_kw(Keyword::Texture)
+                {
                     self.next()?;
                     self.expect_open("texture")?;
                     self.skip_balanced()?;

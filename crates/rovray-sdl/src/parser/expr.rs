@@ -181,10 +181,7 @@ impl Parser {
         Ok(match t.kind {
             TokenKind::Str(_) => true,
             TokenKind::Keyword(k) => is_string_function(k),
-            TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
-                Some(Value::Str(_)) => true,
-                _ => false,
-            },
+            TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Str(_))),
             _ => false,
         })
     }

@@ -73,6 +73,35 @@ impl Parser {
             Intersection => self.parse_csg(t, CsgOp::Intersection, false),
             Difference => self.parse_csg(t, CsgOp::Intersection, true),
             Object => self.parse_object_instance(t),
+            Cylinder => self.parse_cylinder(t),
+            Cone => self.parse_cone(t),
+            Disc => self.parse_disc(t),
+            Torus => self.parse_torus(t),
+            Quadric => self.parse_quadric(t),
+            Poly => {
+                self.expect_open("poly")?;
+                if let Some(o) = self.object_ident_start()? {
+                    return self.finish_object(o, t, "poly");
+                }
+                let order = self.parse_float()? as i64;
+                self.opt_comma()?;
+                self.parse_poly_coeffs(t, order, "poly")
+            }
+            Cubic => {
+                self.expect_open("cubic")?;
+                if let Some(o) = self.object_ident_start()? {
+                    return self.finish_object(o, t, "cubic");
+                }
+                self.parse_poly_coeffs(t, 3, "cubic")
+            }
+            Quartic => {
+                self.expect_open("quartic")?;
+                if let Some(o) = self.object_ident_start()? {
+                    return self.finish_object(o, t, "quartic");
+                }
+                self.parse_poly_coeffs(t, 4, "quartic")
+            }
+            Polynomial => self.parse_polynomial(t),
             LightSource => self.parse_light_source(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
@@ -134,6 +163,189 @@ impl Parser {
             distance: d,
         };
         self.finish_object(Object::new(shape, kw.span), kw, "plane")
+    }
+
+    fn parse_cylinder(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("cylinder")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "cylinder");
+        }
+        let apex = self.parse_vector()?;
+        self.opt_comma()?;
+        let base = self.parse_vector()?;
+        self.opt_comma()?;
+        let radius = self.parse_float()?;
+        if (apex - base).length() < 1e-10 {
+            return self.err(kw.span, "Degenerate cylinder, base point = apex point.");
+        }
+        let open = self.accept_kw(Keyword::Open)?.is_some();
+        let shape = Shape::Cylinder {
+            apex,
+            base,
+            radius,
+            open,
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, "cylinder")
+    }
+
+    fn parse_cone(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("cone")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "cone");
+        }
+        let apex = self.parse_vector()?;
+        self.opt_comma()?;
+        let apex_radius = self.parse_float()?;
+        self.opt_comma()?;
+        let base = self.parse_vector()?;
+        self.opt_comma()?;
+        let base_radius = self.parse_float()?;
+        if (apex - base).length() < 1e-10 {
+            return self.err(kw.span, "Degenerate cone/cylinder.");
+        }
+        let open = self.accept_kw(Keyword::Open)?.is_some();
+        let shape = Shape::Cone {
+            apex,
+            apex_radius,
+            base,
+            base_radius,
+            open,
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, "cone")
+    }
+
+    fn parse_disc(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("disc")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "disc");
+        }
+        let centre = self.parse_vector()?;
+        self.opt_comma()?;
+        let n = self.parse_vector()?;
+        self.opt_comma()?;
+        let radius = self.parse_float()?;
+        let mut hole = 0.0;
+        loop {
+            self.opt_comma()?;
+            let next = self.peek()?;
+            if !self.starts_expression(next) {
+                break;
+            }
+            hole = self.parse_float()?;
+        }
+        let normal = n * (1.0 / n.length());
+        let shape = Shape::Disc {
+            centre,
+            normal,
+            radius,
+            hole,
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, "disc")
+    }
+
+    fn parse_torus(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("torus")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "torus");
+        }
+        let major = self.parse_float()?;
+        self.opt_comma()?;
+        let minor = self.parse_float()?;
+        let shape = Shape::Torus {
+            major,
+            minor,
+            sturm: false,
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, "torus")
+    }
+
+    fn parse_quadric(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("quadric")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "quadric");
+        }
+        let sq = self.parse_vector()?;
+        self.opt_comma()?;
+        let mixed = self.parse_vector()?;
+        self.opt_comma()?;
+        let lin = self.parse_vector()?;
+        self.opt_comma()?;
+        let c = self.parse_float()?;
+        let coeffs = [sq.x, sq.y, sq.z, mixed.x, mixed.y, mixed.z, lin.x, lin.y, lin.z, c];
+        self.finish_object(Object::new(Shape::Quadric { coeffs }, kw.span), kw, "quadric")
+    }
+
+    /// The `< … >` coefficients of a polynomial of `order` (block opened).
+    fn parse_poly_coeffs(&mut self, kw: Tok, order: i64, block: &str) -> PResult<Object> {
+        if !(2..=35).contains(&order) {
+            return self.err(kw.span, "Order of poly is out of range.");
+        }
+        let count = ((order + 1) * (order + 2) * (order + 3) / 6) as usize;
+        self.expect(Punct::Lt)?;
+        let mut coeffs = Vec::with_capacity(count);
+        self.with_directives_enabled(|p| {
+            for i in 0..count {
+                if i > 0 {
+                    p.opt_comma()?;
+                }
+                coeffs.push(p.parse_float()?);
+            }
+            Ok(())
+        })?;
+        let close = self.next()?;
+        if !close.is(Punct::Gt) {
+            return self.expected("'>'", close);
+        }
+        let shape = Shape::Poly {
+            order: order as u32,
+            coeffs,
+            sturm: false,
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, block)
+    }
+
+    /// `polynomial { order, xyz(i,j,k): value, … }`.
+    fn parse_polynomial(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("polynomial")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "polynomial");
+        }
+        let order = self.parse_float()? as i64;
+        if !(2..=35).contains(&order) {
+            return self.err(kw.span, "Order of polynom is out of range.");
+        }
+        let n = order as usize;
+        let mut coeffs = vec![0.0; (n + 1) * (n + 2) * (n + 3) / 6];
+        loop {
+            self.opt_comma()?;
+            let Some(t) = self.accept_kw(Keyword::Xyz)? else { break };
+            self.expect(Punct::LParen)?;
+            let i = self.parse_float()? as i64;
+            self.expect(Punct::Comma)?;
+            let j = self.parse_float()? as i64;
+            self.expect(Punct::Comma)?;
+            let k = self.parse_float()? as i64;
+            self.expect(Punct::RParen)?;
+            self.expect(Punct::Colon)?;
+            let v = self.parse_float()?;
+            if i < 0 || j < 0 || k < 0 || i + j + k > order {
+                return self.err(t.span, "Coefficient of polynom is out of range.");
+            }
+            let (a, b, c) = (n - i as usize, n - i as usize - j as usize, n - (i + j + k) as usize);
+            let binom = |n: usize, k: usize| -> usize {
+                if k > n {
+                    return 0;
+                }
+                (0..k).fold(1, |acc, x| acc * (n - x) / (x + 1))
+            };
+            coeffs[binom(a + 2, 3) + binom(b + 1, 2) + c] = v;
+        }
+        let shape = Shape::Poly {
+            order: order as u32,
+            coeffs,
+            sturm: false,
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, "polynomial")
     }
 
     fn parse_object_instance(&mut self, kw: Tok) -> PResult<Object> {
@@ -283,7 +495,18 @@ impl Parser {
                     self.skip_balanced()?;
                 }
                 BoundedBy | ClippedBy => return self.unsupported_value(t, k.as_str()),
-                UvMapping | CutawayTextures | Sturm | Open => {
+                Sturm => {
+                    let on = self.optional_bool()?;
+                    match &mut obj.shape {
+                        Shape::Torus { sturm, .. } | Shape::Poly { sturm, .. } => *sturm = on,
+                        _ => return self.err(t.span, "Keyword 'sturm' cannot be used with this object."),
+                    }
+                }
+                Open => match &mut obj.shape {
+                    Shape::Cylinder { open, .. } | Shape::Cone { open, .. } => *open = true,
+                    _ => return self.no_matching(block, t),
+                },
+                UvMapping | CutawayTextures => {
                     return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str())));
                 }
                 _ => return self.no_matching(block, t),

@@ -447,7 +447,10 @@ impl Parser {
         let Some(place) = self.scopes.find(sym) else {
             return self.expected("'array identifier'", tok);
         };
-        let place = crate::symbols::Place { index: Some(idx), ..place };
+        let place = crate::symbols::Place {
+            index: Some(idx),
+            ..place
+        };
         let Some(value) = self.scopes.get(&place).cloned() else {
             return self.err(tok.span, "Attempt to access uninitialized array element.");
         };
@@ -464,12 +467,18 @@ impl Parser {
         };
         self.element_slots[slot].1 = place;
         self.scopes.set_global(hidden, value);
-        Ok(Tok { kind: TokenKind::Ident(hidden), ..tok })
+        Ok(Tok {
+            kind: TokenKind::Ident(hidden),
+            ..tok
+        })
     }
 
     /// The array element a hidden element identifier stands for.
     pub(super) fn element_place(&self, sym: crate::intern::Sym) -> Option<crate::symbols::Place> {
-        self.element_slots.iter().find(|(h, _)| *h == sym).map(|(_, p)| p.clone())
+        self.element_slots
+            .iter()
+            .find(|(h, _)| *h == sym)
+            .map(|(_, p)| p.clone())
     }
 
     /// Skips `( … )`, `[ … ]` and `.member` directly after an identifier.

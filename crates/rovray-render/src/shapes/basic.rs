@@ -1,55 +1,14 @@
-//! Ray–primitive intersection, normals and inside tests for the analytic
-//! primitives, with POV-Ray's tolerances.
+//! Sphere (and ellipsoid), box and plane.
 
+use super::{local_unit_ray, world_normal, PrimHit, DEPTH_TOLERANCE, EPSILON, MAX_DISTANCE};
 use crate::ray::Ray;
 use glam::DVec3;
 use rovray_scene::Transform;
 
-/// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).
-pub const DEPTH_TOLERANCE: f64 = 1e-6;
-/// Intersections farther than this are ignored.
-pub const MAX_DISTANCE: f64 = 1e7;
 /// "Infinite" slab extent of the box test.
 const BOUND_HUGE: f64 = 2e10;
-/// Generic "nearly zero".
-const EPSILON: f64 = 1e-10;
 
-/// A primitive's geometry in its own space.
-#[derive(Clone, Debug)]
-pub enum Primitive {
-    /// Sphere.
-    Sphere {
-        /// Centre.
-        centre: DVec3,
-        /// Radius.
-        radius: f64,
-    },
-    /// Axis-aligned box.
-    Box {
-        /// Smallest corner.
-        min: DVec3,
-        /// Largest corner.
-        max: DVec3,
-    },
-    /// Plane `normal·p = distance` (normal unit).
-    Plane {
-        /// Unit normal.
-        normal: DVec3,
-        /// Distance along the normal.
-        distance: f64,
-    },
-}
-
-/// One intersection of a ray with a primitive, in world space.
-#[derive(Clone, Copy, Debug)]
-pub struct PrimHit {
-    /// Distance along the world ray.
-    pub t: f64,
-    /// Outward unit normal in world space.
-    pub normal: DVec3,
-}
-
-/// Side indices of the box test.
+/// Side indices of the box test (the hit kind).
 #[derive(Clone, Copy)]
 enum Side {
     MinX,
@@ -58,69 +17,6 @@ enum Side {
     MaxY,
     MinZ,
     MaxZ,
-}
-
-impl Side {
-    fn normal(self) -> DVec3 {
-        match self {
-            Side::MinX => -DVec3::X,
-            Side::MaxX => DVec3::X,
-            Side::MinY => -DVec3::Y,
-            Side::MaxY => DVec3::Y,
-            Side::MinZ => -DVec3::Z,
-            Side::MaxZ => DVec3::Z,
-        }
-    }
-}
-
-impl Primitive {
-    /// Pushes every intersection with `ray` (world space) onto `out`.
-    pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
-        match *self {
-            Primitive::Sphere { centre, radius } => sphere_hits(ray, transform, centre, radius, out),
-            Primitive::Box { min, max } => box_hits(ray, transform, min, max, out),
-            Primitive::Plane { normal, distance } => {
-                let (o, d) = local_ray(ray, transform);
-                let nd = normal.dot(d);
-                if nd.abs() < EPSILON {
-                    return;
-                }
-                let t = -(normal.dot(o) - distance) / nd;
-                if (DEPTH_TOLERANCE..=MAX_DISTANCE).contains(&t) {
-                    out.push(PrimHit {
-                        t,
-                        normal: world_normal(normal, transform),
-                    });
-                }
-            }
-        }
-    }
-
-    /// Whether a world point is inside (before `inverse`).
-    pub fn inside(&self, p: DVec3, transform: Option<&Transform>) -> bool {
-        let p = match transform {
-            Some(t) => t.inverse_point(p),
-            None => p,
-        };
-        match *self {
-            Primitive::Sphere { centre, radius } => (p - centre).length_squared() < radius * radius,
-            Primitive::Box { min, max } => p.cmpge(min).all() && p.cmple(max).all(),
-            Primitive::Plane { normal, distance } => normal.dot(p) - distance < EPSILON,
-        }
-    }
-
-    /// World-space bounding box, if the primitive is bounded.
-    pub fn bounds(&self, transform: Option<&Transform>) -> Option<(DVec3, DVec3)> {
-        let (lo, hi) = match *self {
-            Primitive::Sphere { centre, radius } => (centre - radius.abs(), centre + radius.abs()),
-            Primitive::Box { min, max } => (min, max),
-            Primitive::Plane { .. } => return None,
-        };
-        Some(match transform {
-            None => (lo, hi),
-            Some(t) => transform_box(lo, hi, t),
-        })
-    }
 }
 
 /// The world box around a transformed local box.
@@ -147,24 +43,10 @@ fn local_ray(ray: &Ray, transform: Option<&Transform>) -> (DVec3, DVec3) {
     }
 }
 
-fn world_normal(n: DVec3, transform: Option<&Transform>) -> DVec3 {
-    match transform {
-        Some(t) => t.normal(n).normalize(),
-        None => n,
-    }
-}
-
-fn sphere_hits(ray: &Ray, transform: Option<&Transform>, centre: DVec3, radius: f64, out: &mut Vec<PrimHit>) {
-    // Transformed spheres are intersected with a unit-length local ray; the
-    // local distances are divided by the direction's length.
-    let (o, mut d) = local_ray(ray, transform);
-    let len = if transform.is_some() {
-        let l = d.length();
-        d /= l;
-        l
-    } else {
-        1.0
-    };
+/// All hits of a sphere; transformed spheres (ellipsoids) are intersected
+/// with a unit-length local ray and local distances divided by its length.
+pub fn sphere_hits(ray: &Ray, transform: Option<&Transform>, centre: DVec3, radius: f64, out: &mut Vec<PrimHit>) {
+    let (o, d, len) = local_unit_ray(ray, transform);
     let oc = centre - o;
     let l2 = oc.length_squared();
     let tca = oc.dot(d);
@@ -180,17 +62,46 @@ fn sphere_hits(ray: &Ray, transform: Option<&Transform>, centre: DVec3, radius: 
     for local_t in [tca - h, tca + h] {
         let t = local_t / len;
         if t > DEPTH_TOLERANCE && t < MAX_DISTANCE {
-            let lp = o + d * local_t;
-            let n = (lp - centre) / radius;
-            out.push(PrimHit {
-                t,
-                normal: world_normal(n, transform),
-            });
+            out.push(PrimHit { t, kind: 0 });
         }
     }
 }
 
-fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out: &mut Vec<PrimHit>) {
+/// The sphere's outward normal at world point `p`.
+pub fn sphere_normal(p: DVec3, centre: DVec3, radius: f64, transform: Option<&Transform>) -> DVec3 {
+    match transform {
+        None => (p - centre) / radius,
+        Some(t) => world_normal((t.inverse_point(p) - centre) / radius, Some(t)),
+    }
+}
+
+/// A box side's local normal from its hit kind.
+pub fn box_side_normal(kind: u8) -> DVec3 {
+    match kind {
+        0 => -DVec3::X,
+        1 => DVec3::X,
+        2 => -DVec3::Y,
+        3 => DVec3::Y,
+        4 => -DVec3::Z,
+        _ => DVec3::Z,
+    }
+}
+
+/// All hits of a plane.
+pub fn plane_hits(ray: &Ray, transform: Option<&Transform>, normal: DVec3, distance: f64, out: &mut Vec<PrimHit>) {
+    let (o, d) = local_ray(ray, transform);
+    let nd = normal.dot(d);
+    if nd.abs() < EPSILON {
+        return;
+    }
+    let t = -(normal.dot(o) - distance) / nd;
+    if (DEPTH_TOLERANCE..=MAX_DISTANCE).contains(&t) {
+        out.push(PrimHit { t, kind: 0 });
+    }
+}
+
+/// All hits of a box: the slab method with POV-Ray's side tie-breaking.
+pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out: &mut Vec<PrimHit>) {
     let (p, d) = local_ray(ray, transform);
     let mut tmin = 0.0f64;
     let mut tmax = BOUND_HUGE;
@@ -268,17 +179,18 @@ fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out:
     if tmin > tol {
         out.push(PrimHit {
             t: tmin,
-            normal: world_normal(smin.normal(), transform),
+            kind: smin as u8,
         });
     }
     out.push(PrimHit {
         t: tmax,
-        normal: world_normal(smax.normal(), transform),
+        kind: smax as u8,
     });
 }
 
 #[cfg(test)]
 mod tests {
+    use super::super::Primitive;
     use super::*;
 
     fn hits(p: &Primitive, ray: Ray, t: Option<&Transform>) -> Vec<f64> {
@@ -323,8 +235,8 @@ mod tests {
         assert_eq!(hits(&b, r, None), vec![4.0, 6.0]);
         let mut out = Vec::new();
         b.intersect(&r, None, &mut out);
-        assert_eq!(out[0].normal, -DVec3::Z);
-        assert_eq!(out[1].normal, DVec3::Z);
+        assert_eq!(b.normal(r.at(4.0), out[0].kind, None), -DVec3::Z);
+        assert_eq!(b.normal(r.at(6.0), out[1].kind, None), DVec3::Z);
         assert!(b.inside(DVec3::new(1.0, 0.0, 0.0), None), "box boundary is inside");
     }
 

@@ -1,0 +1,235 @@
+//! Ray–primitive intersection, normals, inside tests and bounds for the
+//! analytic primitives, with POV-Ray's tolerances. Hits record a distance and
+//! a small kind tag (box side, cone cap …); normals are computed only for
+//! the hit that is shaded.
+
+mod basic;
+mod cone;
+mod disc;
+mod poly;
+mod quadric;
+mod torus;
+
+use crate::ray::Ray;
+use glam::DVec3;
+use rovray_scene::{Shape, Transform};
+
+pub use basic::transform_box;
+
+/// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).
+pub const DEPTH_TOLERANCE: f64 = 1e-6;
+/// Intersections farther than this are ignored.
+pub const MAX_DISTANCE: f64 = 1e7;
+/// Generic "nearly zero".
+pub const EPSILON: f64 = 1e-10;
+
+/// One intersection of a ray with a primitive.
+#[derive(Clone, Copy, Debug)]
+pub struct PrimHit {
+    /// Distance along the world ray.
+    pub t: f64,
+    /// Which part was hit (box side, cone cap …), for the normal.
+    pub kind: u8,
+}
+
+/// A primitive's geometry in its own space.
+#[derive(Clone, Debug)]
+pub enum Primitive {
+    /// Sphere.
+    Sphere {
+        /// Centre.
+        centre: DVec3,
+        /// Radius.
+        radius: f64,
+    },
+    /// Axis-aligned box.
+    Box {
+        /// Smallest corner.
+        min: DVec3,
+        /// Largest corner.
+        max: DVec3,
+    },
+    /// Plane `normal·p = distance` (normal unit).
+    Plane {
+        /// Unit normal.
+        normal: DVec3,
+        /// Distance along the normal.
+        distance: f64,
+    },
+    /// Cylinder or cone in its canonical space.
+    Cone(cone::Cone),
+    /// Disc in its canonical space.
+    Disc(disc::Disc),
+    /// Torus in the xz plane.
+    Torus(torus::Torus),
+    /// Quadric in world space.
+    Quadric(quadric::Quadric),
+    /// Polynomial surface.
+    Poly(poly::Poly),
+}
+
+impl Primitive {
+    /// The primitive for an IR shape and its transformation: the canonical
+    /// transformation some shapes need (cylinder, cone, disc) is composed
+    /// in front of the object's. Returns None for non-geometric shapes.
+    pub fn from_shape(shape: &Shape, transform: Option<&Transform>) -> Option<(Primitive, Option<Transform>)> {
+        let user = transform.copied();
+        let with = |canonical: Transform| {
+            Some(match &user {
+                Some(u) => canonical.then(u),
+                None => canonical,
+            })
+        };
+        Some(match shape {
+            Shape::Sphere { centre, radius } => (
+                Primitive::Sphere {
+                    centre: *centre,
+                    radius: *radius,
+                },
+                user,
+            ),
+            Shape::Box { min, max } => (Primitive::Box { min: *min, max: *max }, user),
+            Shape::Plane { normal, distance } => (
+                Primitive::Plane {
+                    normal: *normal,
+                    distance: *distance,
+                },
+                user,
+            ),
+            Shape::Cylinder {
+                apex,
+                base,
+                radius,
+                open,
+            } => {
+                let (c, canonical) = cone::Cone::cylinder(*apex, *base, *radius, !open);
+                (Primitive::Cone(c), with(canonical))
+            }
+            Shape::Cone {
+                apex,
+                apex_radius,
+                base,
+                base_radius,
+                open,
+            } => {
+                let (c, canonical) = cone::Cone::tapered(*apex, *apex_radius, *base, *base_radius, !open);
+                (Primitive::Cone(c), with(canonical))
+            }
+            Shape::Disc {
+                centre,
+                normal,
+                radius,
+                hole,
+            } => {
+                let (d, canonical) = disc::Disc::new(*centre, *normal, *radius, *hole, user.as_ref());
+                (Primitive::Disc(d), with(canonical))
+            }
+            Shape::Torus { major, minor, sturm } => (
+                Primitive::Torus(torus::Torus {
+                    major: *major,
+                    minor: *minor,
+                    sturm: *sturm,
+                }),
+                user,
+            ),
+            Shape::Quadric { coeffs } => (Primitive::Quadric(quadric::Quadric { c: *coeffs }), None),
+            Shape::Poly { order, coeffs, sturm } => (
+                Primitive::Poly(poly::Poly::new(*order as usize, coeffs.clone(), *sturm)),
+                user,
+            ),
+            Shape::Csg(_) | Shape::Light(_) => return None,
+        })
+    }
+
+    /// Pushes every intersection with `ray` (world space) onto `out`.
+    pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
+        match self {
+            Primitive::Sphere { centre, radius } => basic::sphere_hits(ray, transform, *centre, *radius, out),
+            Primitive::Box { min, max } => basic::box_hits(ray, transform, *min, *max, out),
+            Primitive::Plane { normal, distance } => basic::plane_hits(ray, transform, *normal, *distance, out),
+            Primitive::Cone(c) => c.intersect(ray, transform, out),
+            Primitive::Disc(d) => d.intersect(ray, transform, out),
+            Primitive::Torus(t) => t.intersect(ray, transform, out),
+            Primitive::Quadric(q) => q.intersect(ray, out),
+            Primitive::Poly(p) => p.intersect(ray, transform, out),
+        }
+    }
+
+    /// Outward unit normal at world point `p` of a hit of `kind`.
+    pub fn normal(&self, p: DVec3, kind: u8, transform: Option<&Transform>) -> DVec3 {
+        match self {
+            Primitive::Sphere { centre, radius } => basic::sphere_normal(p, *centre, *radius, transform),
+            Primitive::Box { .. } => world_normal(basic::box_side_normal(kind), transform),
+            Primitive::Plane { normal, .. } => world_normal(*normal, transform),
+            Primitive::Cone(c) => c.normal(p, kind, transform),
+            Primitive::Disc(d) => d.normal,
+            Primitive::Torus(t) => t.normal(p, transform),
+            Primitive::Quadric(q) => q.normal(p),
+            Primitive::Poly(pl) => pl.normal(p, transform),
+        }
+    }
+
+    /// Whether a world point is inside (before `inverse`).
+    pub fn inside(&self, p: DVec3, transform: Option<&Transform>) -> bool {
+        if let Primitive::Quadric(q) = self {
+            return q.inside(p);
+        }
+        let p = match transform {
+            Some(t) => t.inverse_point(p),
+            None => p,
+        };
+        match self {
+            Primitive::Sphere { centre, radius } => (p - *centre).length_squared() < radius * radius,
+            Primitive::Box { min, max } => p.cmpge(*min).all() && p.cmple(*max).all(),
+            Primitive::Plane { normal, distance } => normal.dot(p) - distance < EPSILON,
+            Primitive::Cone(c) => c.inside_local(p),
+            Primitive::Disc(_) => p.z < 0.0,
+            Primitive::Torus(t) => t.inside_local(p),
+            Primitive::Poly(pl) => pl.inside_local(p),
+            Primitive::Quadric(_) => unreachable!("handled above"),
+        }
+    }
+
+    /// World-space bounding box, if the primitive is bounded.
+    pub fn bounds(&self, transform: Option<&Transform>) -> Option<(DVec3, DVec3)> {
+        let (lo, hi) = match self {
+            Primitive::Sphere { centre, radius } => (*centre - radius.abs(), *centre + radius.abs()),
+            Primitive::Box { min, max } => (*min, *max),
+            Primitive::Cone(c) => c.local_bounds(),
+            Primitive::Disc(d) => d.local_bounds(),
+            Primitive::Torus(t) => t.local_bounds(),
+            Primitive::Plane { .. } | Primitive::Quadric(_) | Primitive::Poly(_) => return None,
+        };
+        Some(match transform {
+            None => (lo, hi),
+            Some(t) => transform_box(lo, hi, t),
+        })
+    }
+}
+
+/// A local ray: origin and unit direction in the shape's space, and the
+/// length the direction had (local distances divide by it).
+pub fn local_unit_ray(ray: &Ray, transform: Option<&Transform>) -> (DVec3, DVec3, f64) {
+    match transform {
+        Some(t) => {
+            let o = t.inverse_point(ray.origin);
+            let d = t.inverse_direction(ray.direction);
+            let len = d.length();
+            (o, d * (1.0 / len), len)
+        }
+        None => (ray.origin, ray.direction, 1.0),
+    }
+}
+
+/// Normalises like POV-Ray 3.7.0: multiply by the reciprocal length.
+pub fn normalize(v: DVec3) -> DVec3 {
+    v * (1.0 / v.length())
+}
+
+/// A local normal carried to world space and normalised.
+pub fn world_normal(n: DVec3, transform: Option<&Transform>) -> DVec3 {
+    match transform {
+        Some(t) => normalize(t.normal(n)),
+        None => n,
+    }
+}

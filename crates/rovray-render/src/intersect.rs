@@ -3,6 +3,7 @@
 //! for merge outside, the other children), inside tests, and the closest hit
 //! over the scene.
 
+use crate::bvh::{Aabb, BoxRay};
 use crate::prepare::{Leaf, Node, PreparedScene};
 use crate::ray::{Ray, RayKind};
 use glam::DVec3;
@@ -36,6 +37,11 @@ fn skipped(scene: &PreparedScene, leaf: &Leaf, kind: RayKind) -> bool {
     }
 }
 
+/// Whether `p` lies in the bounds (always, for unbounded).
+fn contains(bounds: &Option<Aabb>, p: DVec3) -> bool {
+    bounds.is_none_or(|(lo, hi)| p.cmpge(lo).all() && p.cmple(hi).all())
+}
+
 /// Whether world point `p` is inside `node`.
 pub fn inside(scene: &PreparedScene, node: &Node, p: DVec3) -> bool {
     match node {
@@ -43,10 +49,14 @@ pub fn inside(scene: &PreparedScene, node: &Node, p: DVec3) -> bool {
             let l = &scene.leaves[*i as usize];
             l.prim.inside(p, l.transform.as_deref()) != l.inverse
         }
-        Node::Csg { op, children } => match op {
-            CsgOp::Union | CsgOp::Merge => children.iter().any(|c| inside(scene, c, p)),
-            CsgOp::Intersection => children.iter().all(|c| inside(scene, c, p)),
-        },
+        Node::Csg { op, children, bounds } => {
+            let inside_child = |(c, b): (&Node, &Option<Aabb>)| contains(b, p) && inside(scene, c, p);
+            let mut pairs = children.iter().zip(bounds);
+            match op {
+                CsgOp::Union | CsgOp::Merge => pairs.any(inside_child),
+                CsgOp::Intersection => pairs.all(inside_child),
+            }
+        }
     }
 }
 
@@ -55,6 +65,7 @@ pub fn all_hits(
     scene: &PreparedScene,
     node: &Node,
     ray: &Ray,
+    box_ray: &BoxRay,
     kind: RayKind,
     out: &mut Vec<Hit>,
     prim_scratch: &mut Vec<crate::shapes::PrimHit>,
@@ -73,10 +84,15 @@ pub fn all_hits(
                 kind: h.kind,
             }));
         }
-        Node::Csg { op, children } => {
+        Node::Csg { op, children, bounds } => {
             for (i, child) in children.iter().enumerate() {
+                if let Some((lo, hi)) = bounds[i] {
+                    if box_ray.entry(lo, hi, f64::INFINITY).is_none() {
+                        continue;
+                    }
+                }
                 let start = out.len();
-                all_hits(scene, child, ray, kind, out, prim_scratch);
+                all_hits(scene, child, ray, box_ray, kind, out, prim_scratch);
                 if *op == CsgOp::Union {
                     continue;
                 }
@@ -84,10 +100,15 @@ pub fn all_hits(
                 for r in start..out.len() {
                     let h = out[r];
                     let p = ray.at(h.t);
-                    let others = children.iter().enumerate().filter(|&(j, _)| j != i);
+                    let mut others = children
+                        .iter()
+                        .zip(bounds)
+                        .enumerate()
+                        .filter(|&(j, _)| j != i)
+                        .map(|(_, (c, b))| contains(b, p) && inside(scene, c, p));
                     let keep = match op {
-                        CsgOp::Intersection => others.clone().all(|(_, c)| inside(scene, c, p)),
-                        _ => !others.clone().any(|(_, c)| inside(scene, c, p)),
+                        CsgOp::Intersection => others.all(|x| x),
+                        _ => !others.any(|x| x),
                     };
                     if keep {
                         out[w] = h;
@@ -100,18 +121,6 @@ pub fn all_hits(
     }
 }
 
-/// Slab test of a ray against a box: may the ray hit it within `max_t`?
-pub fn hits_box(ray: &Ray, inv_dir: DVec3, lo: DVec3, hi: DVec3, max_t: f64) -> bool {
-    let t1 = (lo - ray.origin) * inv_dir;
-    let t2 = (hi - ray.origin) * inv_dir;
-    let tmin = t1.min(t2);
-    let tmax = t1.max(t2);
-    let near = tmin.x.max(tmin.y).max(tmin.z).max(0.0);
-    let far = tmax.x.min(tmax.y).min(tmax.z).min(max_t);
-    // Allow for rounding at grazing angles: the exact test follows anyway.
-    near <= far * (1.0 + 1e-9) + 1e-9
-}
-
 /// Scratch buffers reused across rays of one thread.
 #[derive(Default)]
 pub struct Scratch {
@@ -120,6 +129,9 @@ pub struct Scratch {
 }
 
 /// The closest hit with `min_t < t < max_t`, skipping objects by `kind`.
+/// Of hits at the same distance the one of the earlier object wins, as in
+/// a walk over the objects in scene order. Shadow rays return the first
+/// opaque hit found instead: any opaque blocker makes the shadow black.
 pub fn closest_hit(
     scene: &PreparedScene,
     ray: &Ray,
@@ -128,23 +140,33 @@ pub fn closest_hit(
     max_t: f64,
     scratch: &mut Scratch,
 ) -> Option<Hit> {
-    let inv_dir = ray.direction.recip();
-    let mut best: Option<Hit> = None;
-    let mut limit = max_t;
-    for root in &scene.roots {
-        if let Some((lo, hi)) = root.bounds {
-            if !hits_box(ray, inv_dir, lo, hi, limit) {
-                continue;
+    let box_ray = BoxRay::new(ray.origin, ray.direction);
+    let mut best: Option<(Hit, u32)> = None;
+    let shadow = kind == RayKind::Shadow;
+    let mut test = |item: u32, limit: f64| -> f64 {
+        let mut limit = limit;
+        scratch.hits.clear();
+        let node = &scene.items[item as usize].node;
+        all_hits(scene, node, ray, &box_ray, kind, &mut scratch.hits, &mut scratch.prims);
+        for h in &scratch.hits {
+            let earlier = best.is_none_or(|(_, b)| item < b);
+            if h.t > min_t && (h.t < limit || (h.t == limit && earlier)) {
+                limit = h.t;
+                best = Some((*h, item));
+                if shadow && scene.materials[scene.leaves[h.leaf as usize].material as usize].opaque {
+                    return -1.0;
+                }
             }
         }
-        scratch.hits.clear();
-        all_hits(scene, &root.node, ray, kind, &mut scratch.hits, &mut scratch.prims);
-        for h in &scratch.hits {
-            if h.t > min_t && h.t < limit {
-                limit = h.t;
-                best = Some(*h);
-            }
+        limit
+    };
+    let mut limit = max_t;
+    for &item in &scene.unbounded {
+        limit = test(item, limit);
+        if limit < 0.0 {
+            return best.map(|(h, _)| h);
         }
     }
-    best
+    scene.bvh.traverse(&box_ray, limit, test);
+    best.map(|(h, _)| h)
 }

@@ -3,6 +3,7 @@
 //! depend on the number of threads), and writes it as PNG, PPM or OpenEXR.
 
 mod aa;
+mod bvh;
 mod camera;
 mod interior;
 mod intersect;

@@ -1,9 +1,9 @@
 //! Turns the scene IR into the structures the tracer walks: primitives with
-//! their transformations, a material table, interiors by identity, and the
-//! bounds of top-level objects.
+//! their transformations, a material table, interiors by identity, and a
+//! bounding tree over the top-level objects.
 
+use crate::bvh::{Aabb, Bvh};
 use crate::shapes::Primitive;
-use glam::DVec3;
 use rovray_scene::{CsgOp, Interior, Object, ObjectFlags, Scene, Shape, Texture, Transform};
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -44,23 +44,33 @@ pub enum Node {
         op: CsgOp,
         /// Children.
         children: Vec<Node>,
+        /// Each child's world bounds (None: unbounded), to skip children a
+        /// ray misses and inside tests of points far from them.
+        bounds: Vec<Option<Aabb>>,
     },
 }
 
-/// A top-level object.
-pub struct Root {
+/// A unit of the acceleration structure: a top-level object, or one child
+/// of a top-level union (POV-Ray splits unions into the bounding tree).
+pub struct Item {
     /// Its tree.
     pub node: Node,
     /// World bounds (None: unbounded).
-    pub bounds: Option<(DVec3, DVec3)>,
-    /// Interior of the whole object (for rays starting inside it).
-    pub interior: usize,
+    pub bounds: Option<Aabb>,
+    /// Index of the top-level object it belongs to.
+    pub root: u32,
 }
 
 /// The scene ready for tracing.
 pub struct PreparedScene {
-    /// Top-level objects.
-    pub roots: Vec<Root>,
+    /// Object trees, in scene order.
+    pub items: Vec<Item>,
+    /// Bounding tree over the bounded items.
+    pub bvh: Bvh,
+    /// Items without bounds, tested by every ray.
+    pub unbounded: Vec<u32>,
+    /// Interior of each top-level object (for rays starting inside it).
+    pub root_interiors: Vec<usize>,
     /// Every primitive of every object.
     pub leaves: Vec<Leaf>,
     /// Materials referenced by leaves.
@@ -94,12 +104,22 @@ impl Builder {
         id
     }
 
-    fn node(&mut self, o: &Object) -> Option<Node> {
+    /// The tree of an object and its world bounds.
+    fn node(&mut self, o: &Object) -> Option<(Node, Option<Aabb>)> {
         match &o.shape {
-            Shape::Csg(csg) => Some(Node::Csg {
-                op: csg.op,
-                children: csg.children.iter().filter_map(|c| self.node(c)).collect(),
-            }),
+            Shape::Csg(csg) => {
+                let (children, bounds): (Vec<Node>, Vec<Option<Aabb>>) =
+                    csg.children.iter().filter_map(|c| self.node(c)).unzip();
+                let total = csg_bounds(csg.op, &bounds);
+                Some((
+                    Node::Csg {
+                        op: csg.op,
+                        children,
+                        bounds,
+                    },
+                    total,
+                ))
+            }
             Shape::Light(_) => None,
             shape => {
                 let (prim, transform) = Primitive::from_shape(shape, o.transform.as_ref())?;
@@ -113,53 +133,52 @@ impl Builder {
                     flags: o.flags,
                     opaque,
                 });
+                let inverse = o.flags.inverse;
+                let bounds = if inverse { None } else { prim.bounds(transform.as_ref()) };
                 self.leaves.push(Leaf {
                     prim,
                     transform: transform.map(Box::new),
-                    inverse: o.flags.inverse,
+                    inverse,
                     material: self.materials.len() as u32 - 1,
                 });
-                Some(Node::Leaf(self.leaves.len() as u32 - 1))
+                Some((Node::Leaf(self.leaves.len() as u32 - 1), bounds))
             }
+        }
+    }
+
+    /// Adds the items of top-level object `root`: a union's children
+    /// become items of their own, recursively.
+    fn items(&mut self, o: &Object, root: u32, items: &mut Vec<Item>) {
+        if let Shape::Csg(csg) = &o.shape {
+            if csg.op == CsgOp::Union {
+                for c in &csg.children {
+                    self.items(c, root, items);
+                }
+                return;
+            }
+        }
+        if let Some((node, bounds)) = self.node(o) {
+            items.push(Item { node, bounds, root });
         }
     }
 }
 
-/// World bounds of a node (None when some part is unbounded and matters).
-pub fn node_bounds(leaves: &[Leaf], n: &Node) -> Option<(DVec3, DVec3)> {
-    match n {
-        Node::Leaf(i) => {
-            let l = &leaves[*i as usize];
-            if l.inverse {
-                return None;
-            }
-            l.prim.bounds(l.transform.as_deref())
-        }
-        Node::Csg { op, children } => {
-            let mut acc: Option<(DVec3, DVec3)> = None;
-            match op {
-                CsgOp::Union | CsgOp::Merge => {
-                    for c in children {
-                        let b = node_bounds(leaves, c)?;
-                        acc = Some(match acc {
-                            None => b,
-                            Some(a) => (a.0.min(b.0), a.1.max(b.1)),
-                        });
-                    }
-                }
-                CsgOp::Intersection => {
-                    for c in children {
-                        if let Some(b) = node_bounds(leaves, c) {
-                            acc = Some(match acc {
-                                None => b,
-                                Some(a) => (a.0.max(b.0), a.1.min(b.1)),
-                            });
-                        }
-                    }
-                }
-            }
-            acc
-        }
+/// Bounds of a CSG node from its children's (None when unbounded).
+fn csg_bounds(op: CsgOp, children: &[Option<Aabb>]) -> Option<Aabb> {
+    match op {
+        CsgOp::Union | CsgOp::Merge => children.iter().try_fold(None, |acc: Option<Aabb>, b| {
+            let b = (*b)?;
+            Some(Some(match acc {
+                None => b,
+                Some(a) => (a.0.min(b.0), a.1.max(b.1)),
+            }))
+        })?,
+        CsgOp::Intersection => children.iter().flatten().fold(None, |acc, b| {
+            Some(match acc {
+                None => *b,
+                Some(a) => (a.0.max(b.0), a.1.min(b.1)),
+            })
+        }),
     }
 }
 
@@ -172,17 +191,33 @@ impl PreparedScene {
             interiors: Vec::new(),
             interior_ids: HashMap::new(),
         };
-        let mut roots = Vec::new();
+        let mut items = Vec::new();
+        let mut root_interiors = Vec::new();
         for o in &scene.objects {
-            if let Some(node) = b.node(o) {
-                let interior = b.interior(&o.interior);
-                let bounds = node_bounds(&b.leaves, &node);
-                roots.push(Root { node, bounds, interior });
+            if matches!(o.shape, Shape::Light(_)) {
+                continue;
+            }
+            let before = items.len();
+            b.items(o, root_interiors.len() as u32, &mut items);
+            if items.len() > before {
+                root_interiors.push(b.interior(&o.interior));
             }
         }
+        let bounded: Vec<u32> = (0..items.len() as u32)
+            .filter(|&i| items[i as usize].bounds.is_some())
+            .collect();
+        let unbounded = (0..items.len() as u32)
+            .filter(|&i| items[i as usize].bounds.is_none())
+            .collect();
+        let boxes: Vec<Aabb> = bounded.iter().map(|&i| items[i as usize].bounds.unwrap()).collect();
+        let mut bvh = Bvh::build(&boxes);
+        bvh.renumber(&bounded);
         let s = &scene.settings;
         PreparedScene {
-            roots,
+            items,
+            bvh,
+            unbounded,
+            root_interiors,
             leaves: b.leaves,
             materials: b.materials,
             interiors: b.interiors,

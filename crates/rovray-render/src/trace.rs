@@ -137,16 +137,20 @@ impl<'a> Tracer<'a> {
 
     /// The interiors containing `p` (a camera ray's starting stack).
     pub fn containing_interiors(&self, p: DVec3) -> InteriorStack {
+        let prepared = self.prepared;
+        let mut roots: Vec<u32> = Vec::new();
+        let mut test = |item: u32| {
+            let it = &prepared.items[item as usize];
+            if !roots.contains(&it.root) && inside(prepared, &it.node, p) {
+                roots.push(it.root);
+            }
+        };
+        prepared.unbounded.iter().for_each(|&i| test(i));
+        prepared.bvh.containing(p, test);
+        roots.sort_unstable();
         let mut s = InteriorStack::default();
-        for root in &self.prepared.roots {
-            if let Some((lo, hi)) = root.bounds {
-                if p.cmplt(lo).any() || p.cmpgt(hi).any() {
-                    continue;
-                }
-            }
-            if inside(self.prepared, &root.node, p) {
-                s.push(root.interior);
-            }
+        for r in roots {
+            s.push(prepared.root_interiors[r as usize]);
         }
         s
     }

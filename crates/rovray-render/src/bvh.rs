@@ -1,0 +1,414 @@
+//! A bounding volume hierarchy over boxes: built with the binned surface
+//! area heuristic (big halves in parallel), traversed near child first with
+//! the current closest distance pruning boxes beyond it. It stores item
+//! indices only, so the same tree serves scene objects and, later, mesh
+//! triangles.
+
+use glam::DVec3;
+
+/// An axis-aligned box.
+pub type Aabb = (DVec3, DVec3);
+
+/// Items per leaf at most.
+const MAX_LEAF: usize = 4;
+/// Centroid bins per split search.
+const BINS: usize = 16;
+/// Ranges at least this big build their halves on two threads.
+const PARALLEL_BUILD: usize = 4096;
+/// Traversal cost relative to one item test, for the heuristic.
+const TRAVERSAL_COST: f64 = 1.0;
+/// Deepest tree the traversal stack holds.
+const MAX_DEPTH: usize = 64;
+
+/// A node: `count == 0` is an inner node whose children are the next node
+/// and `first`; otherwise the items `order[first..first + count]`.
+#[derive(Clone, Copy, Debug)]
+struct BvhNode {
+    lo: DVec3,
+    hi: DVec3,
+    first: u32,
+    count: u32,
+}
+
+/// The hierarchy.
+#[derive(Clone, Debug, Default)]
+pub struct Bvh {
+    nodes: Vec<BvhNode>,
+    order: Vec<u32>,
+}
+
+/// A ray prepared for box tests.
+#[derive(Clone, Copy, Debug)]
+pub struct BoxRay {
+    /// Origin.
+    pub origin: DVec3,
+    /// Component-wise reciprocal direction.
+    pub inv_dir: DVec3,
+}
+
+impl BoxRay {
+    /// Prepares a ray with this origin and direction.
+    pub fn new(origin: DVec3, direction: DVec3) -> Self {
+        BoxRay {
+            origin,
+            inv_dir: direction.recip(),
+        }
+    }
+
+    /// Distance at which the ray enters the box, if it meets it before
+    /// `max_t` (0 when it starts inside). Slightly generous, since an exact
+    /// test follows.
+    #[inline]
+    pub fn entry(&self, lo: DVec3, hi: DVec3, max_t: f64) -> Option<f64> {
+        let t1 = (lo - self.origin) * self.inv_dir;
+        let t2 = (hi - self.origin) * self.inv_dir;
+        let tmin = t1.min(t2);
+        let tmax = t1.max(t2);
+        let near = tmin.x.max(tmin.y).max(tmin.z).max(0.0);
+        let far = tmax.x.min(tmax.y).min(tmax.z).min(max_t);
+        (near <= far * (1.0 + 1e-9) + 1e-9).then_some(near)
+    }
+}
+
+fn surface_area(lo: DVec3, hi: DVec3) -> f64 {
+    let d = (hi - lo).max(DVec3::ZERO);
+    2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)
+}
+
+fn union(a: Aabb, b: Aabb) -> Aabb {
+    (a.0.min(b.0), a.1.max(b.1))
+}
+
+const EMPTY: Aabb = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+
+/// A subtree built on its own, with node links relative to its first node.
+struct Subtree {
+    nodes: Vec<BvhNode>,
+}
+
+impl Bvh {
+    /// Builds the tree over `boxes` (item `i` has box `boxes[i]`).
+    pub fn build(boxes: &[Aabb]) -> Bvh {
+        let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
+        if boxes.is_empty() {
+            return Bvh::default();
+        }
+        let centroids: Vec<DVec3> = boxes.iter().map(|b| (b.0 + b.1) * 0.5).collect();
+        let tree = build_range(boxes, &centroids, &mut order, 0, 0);
+        Bvh {
+            nodes: tree.nodes,
+            order,
+        }
+    }
+
+    /// Replaces every item index `i` by `ids[i]` (the tree was built over
+    /// a subset of a larger list).
+    pub fn renumber(&mut self, ids: &[u32]) {
+        for i in &mut self.order {
+            *i = ids[*i as usize];
+        }
+    }
+
+    /// Calls `visit(item, limit)` for every item whose box the ray may meet
+    /// before `limit`, nearer boxes first; `visit` returns the new limit
+    /// (a negative limit ends the walk).
+    #[inline]
+    pub fn traverse(&self, ray: &BoxRay, mut limit: f64, mut visit: impl FnMut(u32, f64) -> f64) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let root = &self.nodes[0];
+        if ray.entry(root.lo, root.hi, limit).is_none() {
+            return;
+        }
+        let mut stack = [(0u32, 0f64); MAX_DEPTH];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let (index, near) = stack[top];
+            if near > limit {
+                continue;
+            }
+            let node = &self.nodes[index as usize];
+            if node.count > 0 {
+                for &item in &self.order[node.first as usize..(node.first + node.count) as usize] {
+                    limit = visit(item, limit);
+                    if limit < 0.0 {
+                        return;
+                    }
+                }
+                continue;
+            }
+            let (a, b) = (index + 1, node.first);
+            let na = &self.nodes[a as usize];
+            let nb = &self.nodes[b as usize];
+            let ta = ray.entry(na.lo, na.hi, limit);
+            let tb = ray.entry(nb.lo, nb.hi, limit);
+            match (ta, tb) {
+                (Some(ta), Some(tb)) => {
+                    let (first, second) = if ta <= tb {
+                        ((a, ta), (b, tb))
+                    } else {
+                        ((b, tb), (a, ta))
+                    };
+                    stack[top] = second;
+                    stack[top + 1] = first;
+                    top += 2;
+                }
+                (Some(t), None) => {
+                    stack[top] = (a, t);
+                    top += 1;
+                }
+                (None, Some(t)) => {
+                    stack[top] = (b, t);
+                    top += 1;
+                }
+                (None, None) => {}
+            }
+        }
+    }
+
+    /// Calls `visit(item)` for every item whose box contains `p`.
+    pub fn containing(&self, p: DVec3, mut visit: impl FnMut(u32)) {
+        if self.nodes.is_empty() {
+            return;
+        }
+        let mut stack = [0u32; MAX_DEPTH];
+        let mut top = 1;
+        while top > 0 {
+            top -= 1;
+            let index = stack[top];
+            let node = &self.nodes[index as usize];
+            if p.cmplt(node.lo).any() || p.cmpgt(node.hi).any() {
+                continue;
+            }
+            if node.count > 0 {
+                for &item in &self.order[node.first as usize..(node.first + node.count) as usize] {
+                    visit(item);
+                }
+            } else {
+                stack[top] = node.first;
+                stack[top + 1] = index + 1;
+                top += 2;
+            }
+        }
+    }
+}
+
+/// Builds the subtree over `order[..]` (whose items start at `offset` in
+/// the full order) at `depth`.
+fn build_range(boxes: &[Aabb], centroids: &[DVec3], order: &mut [u32], offset: usize, depth: usize) -> Subtree {
+    let bounds = order.iter().fold(EMPTY, |acc, &i| union(acc, boxes[i as usize]));
+    let leaf = |order: &[u32]| Subtree {
+        nodes: vec![BvhNode {
+            lo: bounds.0,
+            hi: bounds.1,
+            first: offset as u32,
+            count: order.len() as u32,
+        }],
+    };
+    let n = order.len();
+    if n <= MAX_LEAF || depth + 2 >= MAX_DEPTH {
+        return leaf(order);
+    }
+    let Some(mid) = split(boxes, centroids, order, bounds) else {
+        return leaf(order);
+    };
+    let (left, right) = order.split_at_mut(mid);
+    let (l, r) = if n >= PARALLEL_BUILD {
+        rayon::join(
+            || build_range(boxes, centroids, left, offset, depth + 1),
+            || build_range(boxes, centroids, right, offset + mid, depth + 1),
+        )
+    } else {
+        (
+            build_range(boxes, centroids, left, offset, depth + 1),
+            build_range(boxes, centroids, right, offset + mid, depth + 1),
+        )
+    };
+    let mut nodes = Vec::with_capacity(1 + l.nodes.len() + r.nodes.len());
+    let right_index = 1 + l.nodes.len() as u32;
+    nodes.push(BvhNode {
+        lo: bounds.0,
+        hi: bounds.1,
+        first: right_index,
+        count: 0,
+    });
+    relocate(&mut nodes, l.nodes, 1);
+    relocate(&mut nodes, r.nodes, right_index);
+    Subtree { nodes }
+}
+
+/// Appends a subtree's nodes, shifting its inner links by `base`.
+fn relocate(nodes: &mut Vec<BvhNode>, sub: Vec<BvhNode>, base: u32) {
+    nodes.extend(sub.into_iter().map(|mut n| {
+        if n.count == 0 {
+            n.first += base;
+        }
+        n
+    }));
+}
+
+/// Partitions `order` by the best binned SAH split; returns the size of
+/// the first part, or None when keeping a leaf is cheaper.
+fn split(boxes: &[Aabb], centroids: &[DVec3], order: &mut [u32], bounds: Aabb) -> Option<usize> {
+    let (clo, chi) = order.iter().fold(EMPTY, |acc, &i| {
+        let c = centroids[i as usize];
+        (acc.0.min(c), acc.1.max(c))
+    });
+    let extent = chi - clo;
+    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+        0
+    } else if extent.y >= extent.z {
+        1
+    } else {
+        2
+    };
+    let n = order.len();
+    if extent[axis] <= 0.0 {
+        // Every centroid in one place: split in the middle of the list.
+        return (n > MAX_LEAF * 4).then_some(n / 2);
+    }
+    let scale = BINS as f64 / extent[axis];
+    let bin_of = |i: u32| (((centroids[i as usize][axis] - clo[axis]) * scale) as usize).min(BINS - 1);
+    let mut counts = [0usize; BINS];
+    let mut bin_boxes = [EMPTY; BINS];
+    for &i in order.iter() {
+        let b = bin_of(i);
+        counts[b] += 1;
+        bin_boxes[b] = union(bin_boxes[b], boxes[i as usize]);
+    }
+    // Cost of splitting after bin k: sweep from the left and the right.
+    let mut left_area = [0.0; BINS];
+    let mut left_count = [0usize; BINS];
+    let mut acc = EMPTY;
+    let mut count = 0;
+    for k in 0..BINS {
+        acc = union(acc, bin_boxes[k]);
+        count += counts[k];
+        left_area[k] = surface_area(acc.0, acc.1);
+        left_count[k] = count;
+    }
+    let mut best: Option<(f64, usize)> = None;
+    let mut acc = EMPTY;
+    let mut count = 0;
+    for k in (1..BINS).rev() {
+        acc = union(acc, bin_boxes[k]);
+        count += counts[k];
+        let cost = left_area[k - 1] * left_count[k - 1] as f64 + surface_area(acc.0, acc.1) * count as f64;
+        if left_count[k - 1] > 0 && count > 0 && best.is_none_or(|(c, _)| cost < c) {
+            best = Some((cost, k));
+        }
+    }
+    let (cost, k) = best?;
+    let area = surface_area(bounds.0, bounds.1);
+    let leaf_cost = n as f64;
+    let split_cost = TRAVERSAL_COST + if area > 0.0 { cost / area } else { leaf_cost };
+    if split_cost >= leaf_cost && n <= MAX_LEAF * 4 {
+        return None;
+    }
+    // Stable partition keeps equal items in their original order.
+    let (mut a, mut b): (Vec<u32>, Vec<u32>) = order.iter().partition(|&&i| bin_of(i) < k);
+    let mid = a.len();
+    a.append(&mut b);
+    order.copy_from_slice(&a);
+    Some(mid)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn unit_boxes(n: usize) -> Vec<Aabb> {
+        (0..n)
+            .map(|i| {
+                let c = DVec3::new(
+                    (i % 17) as f64 * 3.0,
+                    (i / 17 % 13) as f64 * 3.0,
+                    (i / 221) as f64 * 3.0,
+                );
+                (c - 0.5, c + 0.5)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn traversal_finds_every_box_a_ray_crosses_and_few_others() {
+        let boxes = unit_boxes(2000);
+        let bvh = Bvh::build(&boxes);
+        for (o, d) in [
+            (DVec3::new(-5.0, 0.1, 0.2), DVec3::X),
+            (DVec3::new(-5.0, -5.0, -5.0), DVec3::ONE.normalize()),
+            (DVec3::new(9.1, 30.0, 6.2), -DVec3::Y),
+        ] {
+            let ray = BoxRay::new(o, d);
+            let mut seen = Vec::new();
+            bvh.traverse(&ray, f64::INFINITY, |i, limit| {
+                seen.push(i);
+                limit
+            });
+            seen.sort();
+            let expected: Vec<u32> = (0..boxes.len() as u32)
+                .filter(|&i| {
+                    let (lo, hi) = boxes[i as usize];
+                    ray.entry(lo, hi, f64::INFINITY).is_some()
+                })
+                .collect();
+            assert!(!expected.is_empty());
+            assert!(
+                expected.iter().all(|i| seen.contains(i)),
+                "{seen:?} misses some of {expected:?}"
+            );
+            assert!(
+                seen.len() <= expected.len() * 8,
+                "{} visited for {}",
+                seen.len(),
+                expected.len()
+            );
+        }
+    }
+
+    #[test]
+    fn nearer_boxes_come_first_and_the_limit_prunes() {
+        let boxes = unit_boxes(2000);
+        let bvh = Bvh::build(&boxes);
+        let ray = BoxRay::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
+        let mut seen = Vec::new();
+        // Stop at the first box: distance to its front face.
+        bvh.traverse(&ray, f64::INFINITY, |i, limit| {
+            seen.push(i);
+            let (lo, hi) = boxes[i as usize];
+            ray.entry(lo, hi, f64::INFINITY).map_or(limit, |t| limit.min(t))
+        });
+        assert!(seen.contains(&0), "the nearest box is visited first");
+        assert!(seen.len() <= MAX_LEAF, "farther boxes are pruned: {seen:?}");
+    }
+
+    #[test]
+    fn containing_lists_the_boxes_around_a_point() {
+        let boxes = unit_boxes(500);
+        let bvh = Bvh::build(&boxes);
+        let mut seen = Vec::new();
+        bvh.containing(DVec3::new(3.2, 2.9, 0.0), |i| seen.push(i));
+        assert!(seen.contains(&(1 + 17)));
+        assert!(seen.len() <= MAX_LEAF * 2, "{seen:?}");
+    }
+
+    #[test]
+    fn building_is_deterministic_and_handles_identical_boxes() {
+        let boxes = vec![(DVec3::ZERO, DVec3::ONE); 100];
+        let a = Bvh::build(&boxes);
+        let b = Bvh::build(&boxes);
+        assert_eq!(a.order, b.order);
+        let mut n = 0;
+        a.traverse(
+            &BoxRay::new(DVec3::splat(-1.0), DVec3::ONE.normalize()),
+            f64::INFINITY,
+            |_, l| {
+                n += 1;
+                l
+            },
+        );
+        assert_eq!(n, 100);
+    }
+}

@@ -34,6 +34,7 @@ fn skipped(scene: &PreparedScene, leaf: &Leaf, kind: RayKind) -> bool {
         RayKind::Image => f.no_image,
         RayKind::Reflection => f.no_reflection,
         RayKind::Shadow => f.no_shadow,
+        RayKind::Probe => false,
     }
 }
 
@@ -119,6 +120,28 @@ pub fn all_hits(
             }
         }
     }
+}
+
+/// The nearest hit of one object tree at `t >= min_t`, visibility flags
+/// ignored.
+pub fn nearest_hit_of(scene: &PreparedScene, node: &Node, ray: &Ray, min_t: f64, scratch: &mut Scratch) -> Option<f64> {
+    scratch.hits.clear();
+    let box_ray = BoxRay::new(ray.origin, ray.direction);
+    all_hits(
+        scene,
+        node,
+        ray,
+        &box_ray,
+        RayKind::Probe,
+        &mut scratch.hits,
+        &mut scratch.prims,
+    );
+    scratch
+        .hits
+        .iter()
+        .map(|h| h.t)
+        .filter(|&t| t >= min_t)
+        .min_by(f64::total_cmp)
 }
 
 /// Scratch buffers reused across rays of one thread.

@@ -69,6 +69,8 @@ pub struct PreparedScene {
     pub bvh: Bvh,
     /// Items without bounds, tested by every ray.
     pub unbounded: Vec<u32>,
+    /// Each light's `projected_through` object.
+    pub projections: Vec<Option<Node>>,
     /// Interior of each top-level object (for rays starting inside it).
     pub root_interiors: Vec<usize>,
     /// Every primitive of every object.
@@ -203,6 +205,11 @@ impl PreparedScene {
                 root_interiors.push(b.interior(&o.interior));
             }
         }
+        let projections = scene
+            .lights
+            .iter()
+            .map(|l| l.projected_through.as_ref().and_then(|o| b.node(o)).map(|(n, _)| n))
+            .collect();
         let bounded: Vec<u32> = (0..items.len() as u32)
             .filter(|&i| items[i as usize].bounds.is_some())
             .collect();
@@ -217,6 +224,7 @@ impl PreparedScene {
             items,
             bvh,
             unbounded,
+            projections,
             root_interiors,
             leaves: b.leaves,
             materials: b.materials,

@@ -32,4 +32,6 @@ pub enum RayKind {
     Reflection,
     /// A shadow ray: `no_shadow` objects are skipped.
     Shadow,
+    /// A geometric probe (`projected_through`): nothing is skipped.
+    Probe,
 }

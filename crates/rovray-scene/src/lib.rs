@@ -4,6 +4,7 @@
 //! Geometry is `f64` (glam's `DVec3`/`DMat4`), as POV-Ray computes it; colours
 //! are `f32`, as POV-Ray stores them. There is no syntax and no rendering here.
 
+mod atmosphere;
 mod camera;
 mod colour;
 mod light;
@@ -16,9 +17,10 @@ mod texture;
 mod transform;
 mod version;
 
+pub use atmosphere::{Fog, FogKind, FogTurbulence, Rainbow, SkySphere};
 pub use camera::{Camera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
-pub use light::LightSource;
+pub use light::{AreaLight, LightKind, LightSource};
 pub use object::{Csg, CsgOp, Object, ObjectFlags, Shape, TransformOp};
 pub use pattern::{BlendMap, Crackle, Pattern, PatternKind, Turbulence, Warp, Wave};
 pub use scene::Scene;

@@ -237,7 +237,7 @@ impl Object {
                     c.apply(op, t);
                 }
             }
-            Shape::Light(light) => light.transform(t),
+            Shape::Light(light) => light.transform(op, t),
             Shape::Quadric { coeffs } => *coeffs = transform_quadric(coeffs, t),
             _ => self.compose(t),
         }

@@ -1,6 +1,6 @@
 //! A whole parsed scene, ready to render.
 
-use crate::{Camera, GlobalSettings, LanguageVersion, LightSource, Object, Rgbft};
+use crate::{Camera, Fog, GlobalSettings, LanguageVersion, LightSource, Object, Rainbow, Rgbft, SkySphere};
 
 /// Everything the renderer needs.
 #[derive(Clone, Debug, PartialEq)]
@@ -13,6 +13,12 @@ pub struct Scene {
     pub objects: Vec<Object>,
     /// Colour of rays that hit nothing (as written; f and t kept).
     pub background: Rgbft,
+    /// The sky sphere, if any.
+    pub sky_sphere: Option<SkySphere>,
+    /// Fogs, in the order written.
+    pub fogs: Vec<Fog>,
+    /// Rainbows, in the order written.
+    pub rainbows: Vec<Rainbow>,
     /// `global_settings`.
     pub settings: GlobalSettings,
     /// The language version state at the end of parsing.
@@ -26,6 +32,9 @@ impl Default for Scene {
             lights: Vec::new(),
             objects: Vec::new(),
             background: Rgbft::new(0.0, 0.0, 0.0, 0.0, 1.0),
+            sky_sphere: None,
+            fogs: Vec::new(),
+            rainbows: Vec::new(),
             settings: GlobalSettings::default(),
             version: LanguageVersion::default(),
         }

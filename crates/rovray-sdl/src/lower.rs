@@ -48,9 +48,18 @@ fn lower(
         o.flags.hollow = pf.hollow;
     }
     match o.shape {
-        Shape::Light(light) => {
+        Shape::Light(mut light) => {
+            // A looks_like object stands where the light is, as an
+            // ordinary (shadowless) object.
+            let looks = light.looks_like.take();
             lights.push(*light);
-            None
+            let looks = *looks?;
+            let inherited = Inherited {
+                texture: o.texture.clone(),
+                interior: o.interior.clone(),
+                flags: o.flags,
+            };
+            lower(looks, &inherited, default_texture, default_interior, lights)
         }
         Shape::Csg(mut csg) => {
             let inherited = Inherited {

@@ -149,6 +149,8 @@ pub enum Value {
     Transform(Rc<Transform>),
     /// A colour map.
     ColourMap(Rc<BlendMap<Rgbft>>),
+    /// A sky sphere.
+    SkySphere(Rc<rovray_scene::SkySphere>),
     /// An array.
     Array(Rc<Array>),
     /// A macro.
@@ -173,6 +175,7 @@ impl Value {
             Value::Camera(_) => "camera",
             Value::Transform(_) => "transform",
             Value::ColourMap(_) => "color_map",
+            Value::SkySphere(_) => "sky_sphere",
             Value::Array(_) => "array",
             Value::Macro(_) => "macro",
             Value::Unsupported(_) => "unsupported value",

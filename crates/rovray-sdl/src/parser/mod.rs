@@ -8,6 +8,7 @@
 //! expressions), `colour`, `objects`, `texture`, `camera`, `light`,
 //! `settings`, and `scene` (the top level).
 
+mod atmosphere;
 mod camera;
 mod colour;
 mod directives;

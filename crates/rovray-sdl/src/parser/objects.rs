@@ -109,7 +109,7 @@ impl Parser {
     }
 
     /// An object identifier right after a block's `{`, copied.
-    fn object_ident_start(&mut self) -> PResult<Option<Object>> {
+    pub(super) fn object_ident_start(&mut self) -> PResult<Option<Object>> {
         let t = self.next()?;
         if let TokenKind::Ident(sym) = t.kind {
             if let Some(Value::Object(o)) = self.scopes.lookup(sym) {

@@ -107,7 +107,8 @@ impl Parser {
             TokenKind::Keyword(GlobalSettings) => self.parse_global_settings(t),
             TokenKind::Keyword(Background) => self.parse_background(t),
             TokenKind::Keyword(Default) => self.default_directive(),
-            TokenKind::Keyword(k @ (Fog | Rainbow | SkySphere | Media | Photons | Radiosity)) => {
+            TokenKind::Keyword(SkySphere) => self.sky_sphere_statement(t),
+            TokenKind::Keyword(k @ (Fog | Rainbow | Media | Photons | Radiosity)) => {
                 self.skip_unsupported_block(t, k.as_str())
             }
             TokenKind::Keyword(MaxTraceLevel) => {
@@ -188,8 +189,12 @@ impl Parser {
                 let base = self.defaults.normal.clone();
                 Value::Normal(Rc::new(self.parse_normal_body(base)?))
             }
-            Function | Spline | Media | Density | Fog | Rainbow | SkySphere | Material | PigmentMap | NormalMap
-            | TextureMap | SlopeMap | DensityMap => {
+            SkySphere => {
+                self.next()?;
+                Value::SkySphere(Rc::new(self.parse_sky_sphere()?))
+            }
+            Function | Spline | Media | Density | Fog | Rainbow | Material | PigmentMap | NormalMap | TextureMap
+            | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

@@ -3,18 +3,18 @@
 //! refraction with an interior stack, reflection, trace-level and ADC
 //! limits. Colours are `f32` throughout, like POV-Ray's.
 
+mod lighting;
+
 use crate::interior::InteriorStack;
 use crate::intersect::{closest_hit, inside, Hit, Scratch};
 use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
 use crate::{normal, pigment};
 use glam::DVec3;
-use rovray_scene::{Behaviour, Finish, LightSource, Rgb, Rgbft, Scene};
+use rovray_scene::{Behaviour, Finish, Rgb, Rgbft, Scene};
 
 /// Hits closer than this along a ray are ignored (self-intersection guard).
 pub const MIN_ISECT_DEPTH: f64 = 1e-4;
-/// Shadow-ray tolerances.
-const SHADOW_TOLERANCE: f64 = 1e-3;
 
 /// A traced colour: premultiplied RGB and the remaining transmittance.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -73,6 +73,12 @@ pub struct Tracer<'a> {
     pub stats: RayStats,
     modern_opacity: bool,
     sky: TraceColour,
+    /// Position in the uniform random sequence (area-light jitter).
+    random_index: usize,
+    /// Scratch grid of area-light samples.
+    area_grid: Vec<Option<Rgb>>,
+    /// Each light's shadowed colour at the current intersection.
+    light_cache: Vec<Option<Rgb>>,
 }
 
 /// 1 − f − t (3.7) or the legacy formula.
@@ -132,6 +138,9 @@ impl<'a> Tracer<'a> {
             stats: RayStats::default(),
             modern_opacity,
             sky,
+            random_index: 0,
+            area_grid: Vec::new(),
+            light_cache: Vec::new(),
         }
     }
 
@@ -223,6 +232,9 @@ impl<'a> Tracer<'a> {
         let mut reflections = [None::<PendingReflection>; MAX_LAYERS];
         let mut top_finish: Option<&Finish> = None;
         let mut top_normal = n;
+        let mut light_cache = std::mem::take(&mut self.light_cache);
+        light_cache.clear();
+        light_cache.resize(self.scene.lights.len(), None);
         for (i, layer) in texture.layers.iter().rev().enumerate().take(MAX_LAYERS) {
             if trans <= settings.adc_bailout {
                 break;
@@ -251,9 +263,17 @@ impl<'a> Tracer<'a> {
             let att = opacity(c, self.modern_opacity);
             let mut local = c.rgb() * f.ambient * settings.ambient_light * att + c.rgb() * f.emission * att;
             if f.diffuse != 0.0 || f.diffuse_back != 0.0 || f.specular != 0.0 || f.phong != 0.0 {
-                for light in &self.scene.lights {
-                    local +=
-                        self.light_contribution(light, f, c.rgb(), att, p, nl, d, mat.flags.double_illuminate, stack);
+                let shading = lighting::LayerShading {
+                    finish: f,
+                    colour: c.rgb(),
+                    opacity: att,
+                    point: p,
+                    normal: nl,
+                    view: d,
+                    double_illuminate: mat.flags.double_illuminate,
+                };
+                for (index, light) in self.scene.lights.iter().enumerate() {
+                    local += self.light_contribution(index, light, &shading, stack, &mut light_cache);
                 }
             }
             result += local * fil;
@@ -264,6 +284,7 @@ impl<'a> Tracer<'a> {
             trans = fil.grey().abs().min(1.0);
         }
 
+        self.light_cache = light_cache;
         let mut out_t = 0.0f32;
         let mut tir = false;
         if trans > settings.adc_bailout {
@@ -442,136 +463,6 @@ impl<'a> Tracer<'a> {
         let dir = d * rel + n * (rel * c - t.sqrt());
         let refr = Ray::new(p, dir);
         (self.trace(&refr, kind, level, weight, &next, false), false, fade)
-    }
-
-    #[allow(clippy::too_many_arguments)]
-    fn light_contribution(
-        &mut self,
-        light: &LightSource,
-        f: &Finish,
-        c: Rgb,
-        att: f32,
-        p: DVec3,
-        n: DVec3,
-        d: DVec3,
-        double_illuminate: bool,
-        stack: &InteriorStack,
-    ) -> Rgb {
-        let lvec = light.position - p;
-        let dist = lvec.length();
-        let l = lvec / dist;
-        let mut lc = light.colour;
-        if lc.is_near_zero(1e-10) {
-            return Rgb::BLACK;
-        }
-        let cos = n.dot(l);
-        let mut backside = false;
-        if !double_illuminate && cos < 1e-10 {
-            if f.diffuse_back != 0.0 {
-                backside = true;
-            } else {
-                return Rgb::BLACK;
-            }
-        }
-        if !light.shadowless {
-            lc = self.shadow_filter(p, l, dist, lc, stack);
-        }
-        if lc.is_near_zero(1e-10) {
-            return Rgb::BLACK;
-        }
-        let mut sum = Rgb::BLACK;
-        let kd = if backside { f.diffuse_back } else { f.diffuse };
-        if kd > 0.0 {
-            let ca = cos.abs();
-            let i = if f.brilliance == 1.0 {
-                ca
-            } else {
-                ca.powf(f.brilliance as f64)
-            };
-            let k = i * (kd as f64 * att as f64);
-            sum += c * (k as f32) * lc;
-        }
-        if !light.shadowless && !backside {
-            if f.phong > 0.0 {
-                let r = d - n * (2.0 * d.dot(n));
-                let cr = r.dot(l);
-                if cr > 0.0 {
-                    let i = if f.phong_size < 60.0 || cr > 0.0008 {
-                        f.phong as f64 * cr.powf(f.phong_size as f64)
-                    } else {
-                        0.0
-                    };
-                    sum += metallic_tint(lc, f.metallic, c, cos) * i as f32;
-                }
-            }
-            if f.specular > 0.0 {
-                let h = (l - d) * 0.5;
-                let hl = h.length();
-                if hl > 0.0 {
-                    let ch = h.dot(n) / hl;
-                    if ch > 0.0 {
-                        let i = f.specular as f64 * ch.powf(f.roughness_exponent as f64);
-                        sum += metallic_tint(lc, f.metallic, c, cos) * i as f32;
-                    }
-                }
-            }
-        }
-        sum
-    }
-
-    /// The light colour arriving at `p` along the shadow ray towards the
-    /// light: blocked by opaque objects, filtered by transparent ones.
-    fn shadow_filter(&mut self, p: DVec3, l: DVec3, dist: f64, lc: Rgb, stack: &InteriorStack) -> Rgb {
-        let prepared = self.prepared;
-        let mut colour = lc;
-        let mut origin = p;
-        let mut remaining = dist;
-        let mut inside = *stack;
-        loop {
-            let ray = Ray::new(origin, l);
-            self.stats.shadow += 1;
-            let Some(hit) = closest_hit(
-                prepared,
-                &ray,
-                RayKind::Shadow,
-                SHADOW_TOLERANCE,
-                remaining - SHADOW_TOLERANCE,
-                &mut self.scratch,
-            ) else {
-                return colour;
-            };
-            let mat = &prepared.materials[prepared.leaves[hit.leaf as usize].material as usize];
-            if mat.opaque {
-                return Rgb::BLACK;
-            }
-            let q = ray.at(hit.t);
-            let interior = &prepared.interiors[mat.interior];
-            let cos = if interior.caustics != 0.0 {
-                hit.normal(prepared, q).dot(l).abs()
-            } else {
-                0.0
-            };
-            for layer in &mat.texture.layers {
-                let c = pigment::evaluate(&prepared.patterns, &layer.pigment, q);
-                colour *= c.transmittance();
-                if interior.caustics != 0.0 {
-                    colour *= 1.0 + cos.powf(45.0 * interior.caustics as f64) as f32;
-                }
-            }
-            if inside.contains(mat.interior) {
-                if interior.fade_power > 0.0 && interior.fade_distance.abs() > 1e-10 {
-                    colour *= interior_fade(interior, hit.t);
-                }
-                inside.remove(mat.interior);
-            } else {
-                inside.push(mat.interior);
-            }
-            if colour.is_near_zero(1e-10) {
-                return Rgb::BLACK;
-            }
-            origin = q;
-            remaining -= hit.t;
-        }
     }
 }
 

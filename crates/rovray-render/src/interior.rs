@@ -40,6 +40,12 @@ impl InteriorStack {
         self.ids[..self.len as usize].contains(&(id as u32))
     }
 
+    /// Whether every interior on the stack is hollow (so atmosphere
+    /// applies), given each interior's flag.
+    pub fn is_hollow(&self, hollow: &[bool]) -> bool {
+        self.ids[..self.len as usize].iter().all(|&i| hollow[i as usize])
+    }
+
     /// Removes `id` from wherever it is.
     pub fn remove(&mut self, id: usize) {
         let n = self.len as usize;

@@ -57,8 +57,8 @@ pub struct Item {
     pub node: Node,
     /// World bounds (None: unbounded).
     pub bounds: Option<Aabb>,
-    /// Index of the top-level object it belongs to.
-    pub root: u32,
+    /// Its object's interior (rays starting inside it begin there).
+    pub interior: usize,
 }
 
 /// The scene ready for tracing.
@@ -71,8 +71,8 @@ pub struct PreparedScene {
     pub unbounded: Vec<u32>,
     /// Each light's `projected_through` object.
     pub projections: Vec<Option<Node>>,
-    /// Interior of each top-level object (for rays starting inside it).
-    pub root_interiors: Vec<usize>,
+    /// Whether each interior is hollow (atmosphere computed inside).
+    pub interior_hollow: Vec<bool>,
     /// Every primitive of every object.
     pub leaves: Vec<Leaf>,
     /// Materials referenced by leaves.
@@ -88,6 +88,7 @@ struct Builder {
     materials: Vec<Material>,
     interiors: Vec<Interior>,
     interior_ids: HashMap<*const Interior, usize>,
+    hollow: Vec<bool>,
 }
 
 impl Builder {
@@ -108,6 +109,9 @@ impl Builder {
 
     /// The tree of an object and its world bounds.
     fn node(&mut self, o: &Object) -> Option<(Node, Option<Aabb>)> {
+        if !matches!(o.shape, Shape::Light(_)) {
+            self.mark_hollow(o);
+        }
         match &o.shape {
             Shape::Csg(csg) => {
                 let (children, bounds): (Vec<Node>, Vec<Option<Aabb>>) =
@@ -148,20 +152,30 @@ impl Builder {
         }
     }
 
-    /// Adds the items of top-level object `root`: a union's children
-    /// become items of their own, recursively.
-    fn items(&mut self, o: &Object, root: u32, items: &mut Vec<Item>) {
+    /// Adds the items of a top-level object: a union's children become
+    /// items of their own, recursively.
+    fn items(&mut self, o: &Object, items: &mut Vec<Item>) {
         if let Shape::Csg(csg) = &o.shape {
             if csg.op == CsgOp::Union {
+                self.mark_hollow(o);
                 for c in &csg.children {
-                    self.items(c, root, items);
+                    self.items(c, items);
                 }
                 return;
             }
         }
+        let interior = self.interior(&o.interior);
         if let Some((node, bounds)) = self.node(o) {
-            items.push(Item { node, bounds, root });
+            items.push(Item { node, bounds, interior });
         }
+    }
+
+    /// Sets the hollow flag of an object's interior (parents first, then
+    /// children: with a shared interior the last child decides, as in POV-Ray).
+    fn mark_hollow(&mut self, o: &Object) {
+        let id = self.interior(&o.interior);
+        self.hollow.resize(self.interiors.len(), false);
+        self.hollow[id] = o.flags.hollow.unwrap_or(false);
     }
 }
 
@@ -192,18 +206,11 @@ impl PreparedScene {
             materials: Vec::new(),
             interiors: Vec::new(),
             interior_ids: HashMap::new(),
+            hollow: Vec::new(),
         };
         let mut items = Vec::new();
-        let mut root_interiors = Vec::new();
-        for o in &scene.objects {
-            if matches!(o.shape, Shape::Light(_)) {
-                continue;
-            }
-            let before = items.len();
-            b.items(o, root_interiors.len() as u32, &mut items);
-            if items.len() > before {
-                root_interiors.push(b.interior(&o.interior));
-            }
+        for o in scene.objects.iter().filter(|o| !matches!(o.shape, Shape::Light(_))) {
+            b.items(o, &mut items);
         }
         let projections = scene
             .lights
@@ -225,7 +232,11 @@ impl PreparedScene {
             bvh,
             unbounded,
             projections,
-            root_interiors,
+            interior_hollow: {
+                let mut h = b.hollow;
+                h.resize(b.interiors.len(), false);
+                h
+            },
             leaves: b.leaves,
             materials: b.materials,
             interiors: b.interiors,

@@ -40,17 +40,6 @@ pub enum FogKind {
     },
 }
 
-/// Turbulence of a fog.
-#[derive(Clone, Debug, PartialEq)]
-pub struct FogTurbulence {
-    /// Turbulence strength per axis.
-    pub turbulence: DVec3,
-    /// Octaves, omega and lambda.
-    pub params: Turbulence,
-    /// How strongly turbulence changes the density (default 0.5).
-    pub depth: f64,
-}
-
 /// `fog { … }`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Fog {
@@ -62,10 +51,10 @@ pub struct Fog {
     pub colour: Rgbft,
     /// Ground fog "up" (unit).
     pub up: DVec3,
-    /// Optional turbulence.
-    pub turbulence: Option<FogTurbulence>,
-    /// The fog's transformation (turbulence space and `up`).
-    pub transform: Option<Transform>,
+    /// Optional turbulence (its amount is the per-axis turbulence vector).
+    pub turbulence: Option<Turbulence>,
+    /// How strongly turbulence changes the density (default 0.5).
+    pub turb_depth: f32,
 }
 
 impl Default for Fog {
@@ -76,34 +65,34 @@ impl Default for Fog {
             colour: Rgbft::default(),
             up: DVec3::Y,
             turbulence: None,
-            transform: None,
+            turb_depth: 0.5,
         }
     }
 }
 
-/// `rainbow { … }`.
+/// `rainbow { … }`, resolved as POV-Ray stores it after parsing.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rainbow {
-    /// Start angle of the bow (radians, `angle − width/2`).
+    /// Inner edge of the bow: `angle − width/2` (radians).
     pub angle: f64,
     /// Angular width (radians).
     pub width: f64,
-    /// Distance for the fading of the bow with depth.
+    /// Depth scale of the bow's fading with distance.
     pub distance: f64,
-    /// Jitter of the index.
+    /// Random variation of the colour index.
     pub jitter: f64,
-    /// Unit direction away from the light (antisolar point).
+    /// Unit antisolar direction (the bow's centre).
     pub antisolar: DVec3,
-    /// Unit up vector, perpendicular to `antisolar`.
+    /// Unit up vector (perpendicular to `antisolar`).
     pub up: DVec3,
     /// Unit right vector.
     pub right: DVec3,
-    /// Arc angle (degrees).
+    /// Half the arc angle (radians; the raw 180 when not given).
     pub arc_angle: f64,
-    /// Fall-off angle (degrees).
+    /// Half the fall-off angle (radians; the raw 180 when not given).
     pub falloff_angle: f64,
-    /// Width of the fall-off region (the arc's end zone).
+    /// `arc_angle − falloff_angle`.
     pub falloff_width: f64,
-    /// Colours across the bow.
+    /// Colours across the bow, by index 0..1.
     pub colours: BlendMap<Rgbft>,
 }

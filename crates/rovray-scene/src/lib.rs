@@ -17,7 +17,7 @@ mod texture;
 mod transform;
 mod version;
 
-pub use atmosphere::{Fog, FogKind, FogTurbulence, Rainbow, SkySphere};
+pub use atmosphere::{Fog, FogKind, Rainbow, SkySphere};
 pub use camera::{Camera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
 pub use light::{AreaLight, LightKind, LightSource};

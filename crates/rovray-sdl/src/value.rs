@@ -151,6 +151,10 @@ pub enum Value {
     ColourMap(Rc<BlendMap<Rgbft>>),
     /// A sky sphere.
     SkySphere(Rc<rovray_scene::SkySphere>),
+    /// A fog.
+    Fog(Rc<rovray_scene::Fog>),
+    /// A rainbow.
+    Rainbow(Rc<rovray_scene::Rainbow>),
     /// An array.
     Array(Rc<Array>),
     /// A macro.
@@ -176,6 +180,8 @@ impl Value {
             Value::Transform(_) => "transform",
             Value::ColourMap(_) => "color_map",
             Value::SkySphere(_) => "sky_sphere",
+            Value::Fog(_) => "fog",
+            Value::Rainbow(_) => "rainbow",
             Value::Array(_) => "array",
             Value::Macro(_) => "macro",
             Value::Unsupported(_) => "unsupported value",

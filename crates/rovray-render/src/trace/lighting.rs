@@ -169,7 +169,7 @@ struct GridRect {
 impl Tracer<'_> {
     /// The next number of the tracer's uniform random sequence (POV-Ray's
     /// per-thread generator: it advances before it reads).
-    fn random(&mut self) -> f64 {
+    pub(super) fn random(&mut self) -> f64 {
         let table = crate::noise::random_table();
         self.random_index = (self.random_index + 1) % table.len();
         table[self.random_index]

@@ -3,6 +3,7 @@
 //! refraction with an interior stack, reflection, trace-level and ADC
 //! limits. Colours are `f32` throughout, like POV-Ray's.
 
+mod atmosphere;
 mod lighting;
 
 use crate::interior::InteriorStack;
@@ -72,7 +73,11 @@ pub struct Tracer<'a> {
     /// Rays traced so far.
     pub stats: RayStats,
     modern_opacity: bool,
-    sky: TraceColour,
+    /// Rays that miss use 3.7's sky rule.
+    modern_sky: bool,
+    /// `+UA`: the background's transparency is kept.
+    alpha: bool,
+    background: atmosphere::Background,
     /// Position in the uniform random sequence (area-light jitter).
     random_index: usize,
     /// Scratch grid of area-light samples.
@@ -109,35 +114,15 @@ impl<'a> Tracer<'a> {
     /// A tracer for one thread; `alpha` keeps the background's transmit.
     pub fn new(prepared: &'a PreparedScene, scene: &'a Scene, alpha: bool) -> Self {
         let modern_opacity = scene.version.has(Behaviour::ModernOpacity);
-        let bg = scene.background;
-        let sky = if scene.version.has(Behaviour::ModernSky) {
-            if alpha {
-                let fil = bg.transmittance();
-                TraceColour {
-                    rgb: bg.rgb() * (1.0 - bg.f - bg.t),
-                    t: fil.grey().abs().min(1.0),
-                }
-            } else {
-                TraceColour {
-                    rgb: bg.rgb() * (1.0 - bg.t),
-                    t: 0.0,
-                }
-            }
-        } else if alpha {
-            TraceColour {
-                rgb: Rgb::BLACK,
-                t: 1.0,
-            }
-        } else {
-            TraceColour { rgb: bg.rgb(), t: 0.0 }
-        };
         Tracer {
             prepared,
             scene,
             scratch: Scratch::default(),
             stats: RayStats::default(),
             modern_opacity,
-            sky,
+            modern_sky: scene.version.has(Behaviour::ModernSky),
+            alpha,
+            background: atmosphere::Background::new(scene, alpha),
             random_index: 0,
             area_grid: Vec::new(),
             light_cache: Vec::new(),
@@ -147,19 +132,22 @@ impl<'a> Tracer<'a> {
     /// The interiors containing `p` (a camera ray's starting stack).
     pub fn containing_interiors(&self, p: DVec3) -> InteriorStack {
         let prepared = self.prepared;
-        let mut roots: Vec<u32> = Vec::new();
-        let mut test = |item: u32| {
-            let it = &prepared.items[item as usize];
-            if !roots.contains(&it.root) && inside(prepared, &it.node, p) {
-                roots.push(it.root);
+        // Bounded objects first, then unbounded ones, each in scene order.
+        let mut found: Vec<u32> = Vec::new();
+        prepared.bvh.containing(p, |item| {
+            if inside(prepared, &prepared.items[item as usize].node, p) {
+                found.push(item);
             }
-        };
-        prepared.unbounded.iter().for_each(|&i| test(i));
-        prepared.bvh.containing(p, test);
-        roots.sort_unstable();
+        });
+        found.sort_unstable();
+        for &item in &prepared.unbounded {
+            if inside(prepared, &prepared.items[item as usize].node, p) {
+                found.push(item);
+            }
+        }
         let mut s = InteriorStack::default();
-        for r in roots {
-            s.push(prepared.root_interiors[r as usize]);
+        for item in found {
+            s.push(prepared.items[item as usize].interior);
         }
         s
     }
@@ -188,17 +176,31 @@ impl<'a> Tracer<'a> {
             return TraceColour::default();
         }
         let level = if continued { level } else { level + 1 };
-        match closest_hit(
+        let hit = closest_hit(
             self.prepared,
             ray,
             kind,
             MIN_ISECT_DEPTH,
             f64::INFINITY,
             &mut self.scratch,
-        ) {
-            Some(hit) => self.surface_colour(ray, kind, &hit, level, weight, stack),
-            None => self.sky,
+        );
+        let (mut colour, depth) = match hit {
+            Some(hit) => (self.surface_colour(ray, kind, &hit, level, weight, stack), hit.t),
+            None => {
+                let alpha = self.alpha && kind != RayKind::Reflection;
+                (self.sky_colour(ray.direction, alpha), atmosphere::MISS_DEPTH)
+            }
+        };
+        let scene = self.scene;
+        if (!scene.rainbows.is_empty() || !scene.fogs.is_empty()) && stack.is_hollow(&self.prepared.interior_hollow) {
+            if !scene.rainbows.is_empty() {
+                self.apply_rainbows(ray, depth, &mut colour);
+            }
+            if !scene.fogs.is_empty() {
+                self.apply_fogs(ray, depth, &mut colour);
+            }
         }
+        colour
     }
 
     /// The colour of a hit surface; `level` is its trace level.

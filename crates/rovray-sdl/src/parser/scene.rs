@@ -108,9 +108,17 @@ impl Parser {
             TokenKind::Keyword(Background) => self.parse_background(t),
             TokenKind::Keyword(Default) => self.default_directive(),
             TokenKind::Keyword(SkySphere) => self.sky_sphere_statement(t),
-            TokenKind::Keyword(k @ (Fog | Rainbow | Media | Photons | Radiosity)) => {
-                self.skip_unsupported_block(t, k.as_str())
+            TokenKind::Keyword(Fog) => {
+                let fog = self.parse_fog()?;
+                self.scene.fogs.push(fog);
+                Ok(())
             }
+            TokenKind::Keyword(Rainbow) => {
+                let r = self.parse_rainbow(t)?;
+                self.scene.rainbows.push(r);
+                Ok(())
+            }
+            TokenKind::Keyword(k @ (Media | Photons | Radiosity)) => self.skip_unsupported_block(t, k.as_str()),
             TokenKind::Keyword(MaxTraceLevel) => {
                 self.warn(t.span, "max_trace_level belongs in global_settings.");
                 self.scene.settings.max_trace_level = (self.parse_float()? as i64).clamp(1, 256) as u32;
@@ -193,8 +201,16 @@ impl Parser {
                 self.next()?;
                 Value::SkySphere(Rc::new(self.parse_sky_sphere()?))
             }
-            Function | Spline | Media | Density | Fog | Rainbow | Material | PigmentMap | NormalMap | TextureMap
-            | SlopeMap | DensityMap => {
+            Fog => {
+                self.next()?;
+                Value::Fog(Rc::new(self.parse_fog()?))
+            }
+            Rainbow => {
+                let kw = self.next()?;
+                Value::Rainbow(Rc::new(self.parse_rainbow(kw)?))
+            }
+            Function | Spline | Media | Density | Material | PigmentMap | NormalMap | TextureMap | SlopeMap
+            | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

@@ -48,7 +48,7 @@ pub fn inside(scene: &PreparedScene, node: &Node, p: DVec3) -> bool {
     match node {
         Node::Leaf(i) => {
             let l = &scene.leaves[*i as usize];
-            l.prim.inside(p, l.transform.as_deref()) != l.inverse
+            l.prim.inside(p, l.transform.as_deref()) != l.inside_inverted
         }
         Node::Csg { op, children, bounds } => {
             let inside_child = |(c, b): (&Node, &Option<Aabb>)| contains(b, p) && inside(scene, c, p);

@@ -28,8 +28,11 @@ pub struct Leaf {
     pub prim: Primitive,
     /// Local → world, when the primitive did not absorb it.
     pub transform: Option<Box<Transform>>,
-    /// Inside and outside swapped.
+    /// Inside and outside swapped (`inverse`): flips the normal.
     pub inverse: bool,
+    /// The inside test is reversed: `inverse`, except for quadrics, whose
+    /// inversion already negated their coefficients (as in POV-Ray).
+    pub inside_inverted: bool,
     /// Index into [`PreparedScene::materials`].
     pub material: u32,
 }
@@ -141,7 +144,9 @@ impl Builder {
                 });
                 let inverse = o.flags.inverse;
                 let bounds = if inverse { None } else { prim.bounds(transform.as_ref()) };
+                let inside_inverted = inverse && !matches!(prim, Primitive::Quadric(_));
                 self.leaves.push(Leaf {
+                    inside_inverted,
                     prim,
                     transform: transform.map(Box::new),
                     inverse,

@@ -69,6 +69,10 @@ pub struct LightSource {
     pub area: Option<AreaLight>,
     /// Each area sample is shaded on its own (`area_illumination`).
     pub area_illumination: bool,
+    /// Atmosphere (fog) dims the light on its way (`media_attenuation`).
+    pub media_attenuation: bool,
+    /// The light interacts with media (`media_interaction`, default on).
+    pub media_interaction: bool,
     /// The visible object standing for the light (no_shadow).
     pub looks_like: Option<Box<Object>>,
     /// Light only reaches points through this object.
@@ -94,6 +98,8 @@ impl LightSource {
             fade_power: 0.0,
             area: None,
             area_illumination: false,
+            media_attenuation: false,
+            media_interaction: true,
             looks_like: None,
             projected_through: None,
             span,

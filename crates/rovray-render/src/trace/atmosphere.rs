@@ -170,6 +170,19 @@ impl Tracer<'_> {
 
     /// Fog along a hollow ray from `ray.origin` that went `depth` far.
     pub(super) fn apply_fogs(&self, ray: &Ray, depth: f64, colour: &mut TraceColour) {
+        let (att, added) = self.fogs_along(ray, depth, true);
+        colour.rgb = added + att * colour.rgb;
+        colour.t *= att.grey();
+    }
+
+    /// How much light the fogs let through along a shadow-ray segment
+    /// (lights with `media_attenuation`).
+    pub(super) fn fog_transmittance(&self, ray: &Ray, depth: f64) -> Rgb {
+        self.fogs_along(ray, depth, false).0
+    }
+
+    /// The fogs' combined attenuation and (if `scatter`) added colour.
+    fn fogs_along(&self, ray: &Ray, depth: f64, scatter: bool) -> (Rgb, Rgb) {
         let mut att_total = Rgb::WHITE;
         let mut added = Rgb::BLACK;
         for fog in &self.scene.fogs {
@@ -179,10 +192,11 @@ impl Tracer<'_> {
             let att = (self.fog_attenuation(fog, ray, depth) as f32).max(fog.colour.t);
             let c = fog.colour;
             att_total *= (Rgb::splat(1.0 - c.f) + c.rgb() * c.f) * att;
-            added += c.rgb() * (1.0 - att);
+            if scatter {
+                added += c.rgb() * (1.0 - att);
+            }
         }
-        colour.rgb = added + att_total * colour.rgb;
-        colour.t *= att_total.grey();
+        (att_total, added)
     }
 
     /// How much light one fog lets through over `depth`.

@@ -401,17 +401,30 @@ impl Tracer<'_> {
                 return lc;
             }
         }
-        self.shadow_filter(p, l, limit, lc, stack)
+        let fogged = light.media_attenuation && light.media_interaction && !self.scene.fogs.is_empty();
+        self.shadow_filter(p, l, limit, dist, lc, stack, fogged)
     }
 
     /// The light colour arriving at `p` along the shadow ray towards the
-    /// light (blockers counted up to `limit`): stopped by opaque objects,
-    /// filtered by transparent ones.
-    fn shadow_filter(&mut self, p: DVec3, l: DVec3, limit: f64, lc: Rgb, stack: &InteriorStack) -> Rgb {
+    /// light `dist` away (blockers counted up to `limit`): stopped by
+    /// opaque objects, filtered by transparent ones, and dimmed by fog
+    /// along hollow stretches when `fogged`.
+    #[allow(clippy::too_many_arguments)]
+    fn shadow_filter(
+        &mut self,
+        p: DVec3,
+        l: DVec3,
+        limit: f64,
+        dist: f64,
+        lc: Rgb,
+        stack: &InteriorStack,
+        fogged: bool,
+    ) -> Rgb {
         let prepared = self.prepared;
         let mut colour = lc;
         let mut origin = p;
         let mut remaining = limit;
+        let mut to_light = dist;
         let mut inside = *stack;
         loop {
             let ray = Ray::new(origin, l);
@@ -424,6 +437,9 @@ impl Tracer<'_> {
                 remaining,
                 &mut self.scratch,
             ) else {
+                if fogged && to_light > SHADOW_TOLERANCE && inside.is_hollow(&prepared.interior_hollow) {
+                    colour *= self.fog_transmittance(&ray, to_light);
+                }
                 return colour;
             };
             let mat = &prepared.materials[prepared.leaves[hit.leaf as usize].material as usize];
@@ -444,6 +460,9 @@ impl Tracer<'_> {
                     colour *= 1.0 + cos.powf(45.0 * interior.caustics as f64) as f32;
                 }
             }
+            if fogged && !colour.is_near_zero(1e-10) && inside.is_hollow(&prepared.interior_hollow) {
+                colour *= self.fog_transmittance(&ray, hit.t);
+            }
             if inside.contains(mat.interior) {
                 if interior.fade_power > 0.0 && interior.fade_distance.abs() > 1e-10 {
                     colour *= interior_fade(interior, hit.t);
@@ -457,6 +476,7 @@ impl Tracer<'_> {
             }
             origin = q;
             remaining -= hit.t;
+            to_light -= hit.t;
         }
     }
 }

@@ -94,12 +94,13 @@ impl Parser {
                     }
                 }
                 K::AreaLight => {
+                    // The commas are optional, as everywhere POV-Ray parses a comma.
                     let axis1 = self.parse_vector()?;
-                    self.expect(Punct::Comma)?;
+                    self.opt_comma()?;
                     let axis2 = self.parse_vector()?;
-                    self.expect(Punct::Comma)?;
+                    self.opt_comma()?;
                     let n1 = self.parse_float()? as i64;
-                    self.expect(Punct::Comma)?;
+                    self.opt_comma()?;
                     let n2 = self.parse_float()? as i64;
                     if n1 == 0 || n2 == 0 {
                         return self.err(t.span, "Area lights must have at least one point per axis.");
@@ -163,9 +164,8 @@ impl Parser {
                         light.projected_through = Some(Box::new(o));
                     }
                 }
-                K::MediaInteraction | K::MediaAttenuation => {
-                    self.optional_bool()?;
-                }
+                K::MediaInteraction => light.media_interaction = self.optional_bool()?,
+                K::MediaAttenuation => light.media_attenuation = self.optional_bool()?,
                 K::Photons => {
                     self.expect_open("photons")?;
                     self.skip_balanced()?;

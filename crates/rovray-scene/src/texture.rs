@@ -31,16 +31,12 @@ impl Default for Pigment {
 
 impl Pigment {
     /// Applies an object or texture transformation to the pigment's space.
+    /// Entries of a pigment map are not transformed: they are evaluated at
+    /// the point the outer pattern's warps produced, as in POV-Ray.
     pub fn transform(&mut self, t: &Transform) {
         match self {
             Pigment::Solid(_) => {}
-            Pigment::Colours { pattern, .. } => pattern.transform(t),
-            Pigment::Pigments { pattern, map } => {
-                pattern.transform(t);
-                for (_, p) in &mut map.entries {
-                    p.transform(t);
-                }
-            }
+            Pigment::Colours { pattern, .. } | Pigment::Pigments { pattern, .. } => pattern.transform(t),
         }
     }
 

@@ -404,3 +404,13 @@ fn array_elements_stand_anywhere_an_identifier_does() {
     assert_eq!(out.debug_output, "abc");
     assert_eq!(out.result.unwrap().objects.len(), 2);
 }
+
+#[test]
+fn macro_call_right_after_an_object_declaration_runs() {
+    // The declaration's look-ahead holds the call back; it must still run.
+    let src = "#macro M(S) #declare S = object { S translate x } #debug \"ran\" #end
+               #declare T = sphere { 0, 1 }
+               M(T)
+               object { T }";
+    assert_eq!(debug(src), "ran");
+}

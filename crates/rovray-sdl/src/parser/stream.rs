@@ -549,6 +549,9 @@ impl Parser {
                 self.group_depth += 1;
                 false
             }
+            // A macro call held back where directives were blocked is
+            // expanded when it is read again where they are not.
+            TokenKind::Ident(sym) => !matches!(self.scopes.lookup(sym), Some(Value::Macro(_))),
             _ => true,
         };
         self.pushback.push(Pending { tok, processed });

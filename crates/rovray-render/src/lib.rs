@@ -16,11 +16,13 @@ mod pigment;
 mod polysolv;
 mod prepare;
 mod ray;
+mod services;
 mod shapes;
 mod trace;
 
 pub use aa::Antialias;
 pub use output::{Curve, Encoding, Format};
+pub use services::Services;
 pub use trace::RayStats;
 
 use camera::CameraRays;

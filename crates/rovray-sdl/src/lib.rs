@@ -20,7 +20,7 @@ mod value;
 
 pub use diagnostic::{Diagnostic, Kind};
 pub use limits::Limits;
-pub use parser::{ParseOptions, ParseOutcome, Parser};
+pub use parser::{ParseOptions, ParseOutcome, Parser, Services};
 
 use std::path::Path;
 

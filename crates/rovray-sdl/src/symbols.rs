@@ -140,31 +140,43 @@ impl Scopes {
 
     /// `#declare`: overwrites the innermost visible binding, else creates a global.
     pub fn declare(&mut self, sym: Sym, value: Value) -> Result<(), AssignError> {
-        let place = self.find(sym).unwrap_or(Place {
+        let place = self.declare_place(sym);
+        self.set(&place, value)
+    }
+
+    /// Where `#declare sym` binds: the innermost visible binding, else a global.
+    pub fn declare_place(&self, sym: Sym) -> Place {
+        self.find(sym).unwrap_or(Place {
             scope: 0,
             sym,
             index: None,
-        });
-        self.set(&place, value)
+        })
     }
 
     /// `#local`: overwrites in the newest table (through an alias), else creates there.
     pub fn local(&mut self, sym: Sym, value: Value) -> Result<(), AssignError> {
-        let top = self.tables.len() - 1;
-        let place = if self.tables[top].contains_key(&sym) {
-            self.resolve(Place {
-                scope: top,
-                sym,
-                index: None,
-            })
-        } else {
-            Place {
-                scope: top,
-                sym,
-                index: None,
-            }
-        };
+        let place = self.local_place(sym);
         self.set(&place, value)
+    }
+
+    /// Where `#local sym` binds: the newest table (through an alias).
+    pub fn local_place(&self, sym: Sym) -> Place {
+        let top = self.tables.len() - 1;
+        let place = Place {
+            scope: top,
+            sym,
+            index: None,
+        };
+        if self.tables[top].contains_key(&sym) {
+            self.resolve(place)
+        } else {
+            place
+        }
+    }
+
+    /// Whether the table a place refers to still exists.
+    pub fn is_live(&self, place: &Place) -> bool {
+        place.scope < self.tables.len()
     }
 
     /// Binds `sym` in the newest table as an alias of `target`.

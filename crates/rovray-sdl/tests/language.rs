@@ -414,3 +414,42 @@ fn macro_call_right_after_an_object_declaration_runs() {
                object { T }";
     assert_eq!(debug(src), "ran");
 }
+
+#[test]
+fn local_binds_where_the_directive_starts_not_inside_the_called_macro() {
+    // The value `Q;` ends inside M's body; N still belongs to the caller.
+    let src = "#macro M() #local Q = 3; Q; #end
+               #macro Caller() #local N = M() #debug str(N, 0, 0) #end
+               Caller()";
+    assert_eq!(debug(src), "3");
+}
+
+#[test]
+fn unsupported_values_in_arrays_are_reported_as_unsupported() {
+    let out = parse_text(
+        "#declare A = array[1] #declare A[0] = superellipsoid { <1, 1> } object { A[0] }",
+        "t.pov",
+        ParseOptions::default(),
+    );
+    assert_eq!(out.unsupported.len(), 1, "{:?}", out.result.err());
+}
+
+#[test]
+fn trace_without_a_renderer_is_unsupported_not_an_error() {
+    let out = parse_text(
+        "#declare S = sphere { 0, 1 } #declare P = trace(S, <0, 0, -5>, z);",
+        "t.pov",
+        ParseOptions::default(),
+    );
+    assert!(out.result.is_ok());
+    assert_eq!(out.unsupported.len(), 0, "declared, never used");
+    let out = parse_text(
+        "#declare S = sphere { 0, 1 } #declare P = trace(S, <0, 0, -5>, z); sphere { P, 1 }",
+        "t.pov",
+        ParseOptions::default(),
+    );
+    assert_eq!(
+        out.unsupported[0].message,
+        "trace() without a renderer is not supported yet"
+    );
+}

@@ -470,6 +470,13 @@ impl Parser {
         if !eq.is(Punct::Eq) {
             return self.expected("'='", eq);
         }
+        // Where the value goes is decided now, as in POV-Ray: a macro called
+        // by the value may bind the same name in its own scope.
+        let target = if local {
+            self.scopes.local_place(sym)
+        } else {
+            self.scopes.declare_place(sym)
+        };
         let at = self.nesting();
         // The value's first token is read with directives running (a value may
         // start with `#if`); after that they wait until the value is bound.
@@ -482,6 +489,7 @@ impl Parser {
             Err(d) if d.kind == crate::diagnostic::Kind::Unsupported => {
                 // The identifier holds the problem; only a later use reports it.
                 self.resync(at)?;
+                self.skip_expression_rest(at)?;
                 while self
                     .with_directives_blocked_at(at, |p| p.peek())?
                     .is_kw(Keyword::Texture)
@@ -530,12 +538,54 @@ impl Parser {
                     .set(&place, value)
                     .map_err(|e| self.assign_error(e, name.span))
             }
+            None if self.scopes.is_live(&target) => self
+                .scopes
+                .set(&target, value)
+                .map_err(|e| self.assign_error(e, name.span)),
             None if local => self.set_local(sym, value, name.span),
             None => self
                 .scopes
                 .declare(sym, value)
                 .map_err(|e| self.assign_error(e, name.span)),
         }
+    }
+
+    /// After an unsupported part of a numeric value: skips the rest of the
+    /// expression (operators and their operands) so that the declaration
+    /// ends where it would have.
+    fn skip_expression_rest(&mut self, at: super::stream::Nesting) -> PResult<()> {
+        use Punct::*;
+        self.while_skipping(|p| {
+            let mut operand = false;
+            loop {
+                let t = p.with_directives_blocked_at(at, |p| p.next())?;
+                let take = match t.kind {
+                    TokenKind::Punct(Plus | Minus | Star | Slash | Lt | Gt | Le | Ge | Ne | Eq | Bang | Question)
+                    | TokenKind::Punct(Colon | Amp | Pipe | Dot) => {
+                        operand = true;
+                        true
+                    }
+                    TokenKind::Number(_) | TokenKind::Ident(_) | TokenKind::Keyword(_) | TokenKind::Str(_)
+                        if operand =>
+                    {
+                        operand = false;
+                        true
+                    }
+                    TokenKind::Punct(LParen | LBracket) => {
+                        p.unget(t);
+                        p.next()?;
+                        p.resync(at)?;
+                        operand = false;
+                        true
+                    }
+                    _ => false,
+                };
+                if !take {
+                    p.unget(t);
+                    return Ok(());
+                }
+            }
+        })
     }
 
     /// `#local` semantics for `sym`.

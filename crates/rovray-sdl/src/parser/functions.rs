@@ -78,6 +78,11 @@ pub(super) fn is_numeric_keyword(k: Keyword) -> bool {
             | Vnormalize
             | Vrotate
             | VaxisRotate
+            | Vturbulence
+            | Trace
+            | Inside
+            | MinExtent
+            | MaxExtent
     )
 }
 
@@ -123,6 +128,67 @@ impl Parser {
 
     fn vector_arg(&mut self) -> PResult<rovray_scene::glam::DVec3> {
         self.parse_vector()
+    }
+
+    /// The renderer's parse-time services, or an "unsupported" error for
+    /// the function `t` when the parser runs without them.
+    fn services(&mut self, t: Tok) -> PResult<super::Services> {
+        match &self.options.services {
+            Some(s) => Ok(s.clone()),
+            None => {
+                let what = format!("{}() without a renderer", t.keyword().map_or("", |k| k.as_str()));
+                Err(self.diag(Diagnostic::unsupported(t.span, &what)))
+            }
+        }
+    }
+
+    /// An object identifier argument.
+    fn object_arg(&mut self) -> PResult<std::rc::Rc<rovray_scene::Object>> {
+        let t = self.next()?;
+        if let TokenKind::Ident(sym) = t.kind {
+            match self.scopes.lookup(sym) {
+                Some(Value::Object(o)) => return Ok(o.clone()),
+                Some(Value::Unsupported(d)) => {
+                    let d = d.clone();
+                    return Err(self.unsupported_use(sym, t, &d));
+                }
+                _ => {}
+            }
+        }
+        self.expected("'object identifier'", t)
+    }
+
+    /// `trace(OBJECT, START, DIRECTION [, NORMAL])`.
+    fn trace_call(&mut self, t: Tok) -> PResult<Num> {
+        let services = self.services(t)?;
+        self.args_open()?;
+        let o = self.object_arg()?;
+        self.expect(Punct::Comma)?;
+        let start = self.vector_arg()?;
+        self.expect(Punct::Comma)?;
+        let dir = self.vector_arg()?;
+        let normal_sym = if self.accept(Punct::Comma)? {
+            let n = self.next()?;
+            match n.kind {
+                TokenKind::Ident(sym) => Some(sym),
+                _ => return self.expected("'vector identifier'", n),
+            }
+        } else {
+            None
+        };
+        self.args_close()?;
+        let (point, normal) = services.0.trace(&o, start, dir.normalize()).unwrap_or_default();
+        if let Some(sym) = normal_sym {
+            let v = Value::Num(Num::vec3(normal.x, normal.y, normal.z));
+            let r = match self.scopes.find(sym) {
+                Some(place) => self.scopes.set(&place, v),
+                None => self.scopes.declare(sym, v),
+            };
+            if r.is_err() {
+                return self.err(t.span, "Cannot assign the surface normal to this identifier.");
+            }
+        }
+        Ok(Num::vec3(point.x, point.y, point.z))
     }
 
     /// A numeric primary that starts with keyword `k`.
@@ -278,6 +344,41 @@ impl Parser {
                     let c = a / l;
                     Num::vec3(c.x, c.y, c.z)
                 }
+            }
+            Trace => self.trace_call(t)?,
+            Inside => {
+                let services = self.services(t)?;
+                self.args_open()?;
+                let o = self.object_arg()?;
+                self.expect(Punct::Comma)?;
+                let p = self.vector_arg()?;
+                self.args_close()?;
+                f(if services.0.inside(&o, p) { 1.0 } else { 0.0 })
+            }
+            MinExtent | MaxExtent => {
+                let services = self.services(t)?;
+                self.args_open()?;
+                let o = self.object_arg()?;
+                self.args_close()?;
+                let (lo, hi) = services.0.extent(&o);
+                let c = if k == MinExtent { lo } else { hi };
+                Num::vec3(c.x, c.y, c.z)
+            }
+            Vturbulence => {
+                let services = self.services(t)?;
+                self.args_open()?;
+                let lambda = self.parse_float()?;
+                self.expect(Punct::Comma)?;
+                let omega = self.parse_float()?;
+                self.expect(Punct::Comma)?;
+                let octaves = self.parse_float()?;
+                self.expect(Punct::Comma)?;
+                let p = self.vector_arg()?;
+                self.args_close()?;
+                let c = services
+                    .0
+                    .vturbulence(lambda, omega, octaves.clamp(1.0, 10.0) as u32, p);
+                Num::vec3(c.x, c.y, c.z)
             }
             Vrotate => {
                 self.args_open()?;

@@ -62,6 +62,19 @@ pub struct ParseOptions {
     pub version: Option<u32>,
     /// Resource limits.
     pub limits: Limits,
+    /// The renderer's answers to `trace()`, `inside()`, `min_extent()`,
+    /// `max_extent()` and `vturbulence()` (unsupported without it).
+    pub services: Option<Services>,
+}
+
+/// A shared handle on the renderer's parse-time services.
+#[derive(Clone)]
+pub struct Services(pub std::rc::Rc<dyn rovray_scene::RenderServices>);
+
+impl std::fmt::Debug for Services {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("Services")
+    }
 }
 
 impl Default for ParseOptions {
@@ -78,6 +91,7 @@ impl Default for ParseOptions {
             declares: Vec::new(),
             version: None,
             limits: Limits::default(),
+            services: None,
         }
     }
 }

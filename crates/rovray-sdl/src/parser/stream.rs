@@ -410,17 +410,8 @@ impl Parser {
                         self.invoke_macro(m, tok)?;
                     }
                     Some(Value::Unsupported(d)) if !self.skipping => {
-                        let mut use_site = Diagnostic {
-                            span: tok.span,
-                            origins: Vec::new(),
-                            ..(**d).clone()
-                        };
-                        use_site.notes.push(format!(
-                            "'{}' was declared at {}",
-                            self.interner.name(sym),
-                            self.sources.describe(d.span)
-                        ));
-                        let err = self.diag(use_site);
+                        let d = d.clone();
+                        let err = self.unsupported_use(sym, tok, &d);
                         // Skip what belongs to the use: a call's arguments, subscripts, a member.
                         self.while_skipping(|p| p.skip_use_suffix())?;
                         return Err(err);
@@ -510,6 +501,22 @@ impl Parser {
                 }
             }
         }
+    }
+
+    /// The report for a use of identifier `sym` (token `tok`) that holds
+    /// the unsupported feature `d`.
+    pub(super) fn unsupported_use(&self, sym: Sym, tok: Tok, d: &Diagnostic) -> Box<Diagnostic> {
+        let mut use_site = Diagnostic {
+            span: tok.span,
+            origins: Vec::new(),
+            ..d.clone()
+        };
+        use_site.notes.push(format!(
+            "'{}' was declared at {}",
+            self.interner.name(sym),
+            self.sources.describe(d.span)
+        ));
+        self.diag(use_site)
     }
 
     /// The next token, expanding a macro call even where directives are held back.
@@ -603,6 +610,7 @@ impl Parser {
 
     /// `Expected 'what', <token> found instead`.
     pub(super) fn expected<T>(&self, what: &str, found: Tok) -> PResult<T> {
+        self.unsupported_found(found)?;
         let mut d = Diagnostic::error(
             found.span,
             format!("Expected {what}, {} found instead", self.describe(found)),
@@ -613,8 +621,20 @@ impl Parser {
         Err(self.diag(d))
     }
 
+    /// A token that does not fit is an identifier holding an unsupported
+    /// feature: that feature is the problem to report.
+    fn unsupported_found(&self, found: Tok) -> PResult<()> {
+        if let TokenKind::Ident(sym) = found.kind {
+            if let Some(Value::Unsupported(d)) = self.scopes.lookup(sym) {
+                return Err(self.unsupported_use(sym, found, d));
+            }
+        }
+        Ok(())
+    }
+
     /// `No matching } in 'block', <token> found instead`.
     pub(super) fn no_matching<T>(&self, block: &str, found: Tok) -> PResult<T> {
+        self.unsupported_found(found)?;
         let mut d = Diagnostic::error(
             found.span,
             format!("No matching }} in '{block}', {} found instead", self.describe(found)),

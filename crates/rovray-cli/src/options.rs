@@ -71,6 +71,8 @@ pub struct Options {
     pub verbose: bool,
     /// Options accepted but without effect in rovray, for a note.
     pub ignored: Vec<String>,
+    /// `--io-unrestricted`: scenes may read and write files anywhere.
+    pub io_unrestricted: bool,
 }
 
 impl Default for Options {
@@ -102,6 +104,7 @@ impl Default for Options {
             quality: 9,
             verbose: true,
             ignored: Vec::new(),
+            io_unrestricted: false,
         }
     }
 }
@@ -158,6 +161,10 @@ impl Options {
 
     /// One command-line word.
     fn argument(&mut self, a: &str) -> Result<(), String> {
+        if a == "--io-unrestricted" {
+            self.io_unrestricted = true;
+            return Ok(());
+        }
         if a.starts_with('+') || a.starts_with('-') {
             return self.switch(a);
         }

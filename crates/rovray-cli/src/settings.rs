@@ -38,6 +38,11 @@ pub fn parse_options(o: &Options, input: &Path) -> ParseOptions {
         declares: o.declares.clone(),
         version: o.version.map(|v| (v * 100.0 + 0.5) as u32),
         limits: Default::default(),
+        io_policy: if o.io_unrestricted {
+            rovray_sdl::IoPolicy::Unrestricted
+        } else {
+            rovray_sdl::IoPolicy::Restricted
+        },
         services: Some(rovray_sdl::Services(std::rc::Rc::new(rovray_render::Services::new()))),
     }
 }

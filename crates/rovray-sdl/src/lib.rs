@@ -8,6 +8,7 @@
 //! Problems are `Diagnostic` values rendered in one place.
 
 pub mod diagnostic;
+pub mod fileaccess;
 pub mod intern;
 pub mod keywords;
 pub mod lexer;
@@ -19,8 +20,9 @@ mod symbols;
 mod value;
 
 pub use diagnostic::{Diagnostic, Kind};
+pub use fileaccess::IoPolicy;
 pub use limits::Limits;
-pub use parser::{ParseOptions, ParseOutcome, Parser, Services};
+pub use parser::{FileHandle, ParseOptions, ParseOutcome, Parser, Services};
 
 use std::path::Path;
 

@@ -151,6 +151,8 @@ pub enum Value {
     ColourMap(Rc<BlendMap<Rgbft>>),
     /// A sky sphere.
     SkySphere(Rc<rovray_scene::SkySphere>),
+    /// An open data file (`#fopen`).
+    File(crate::parser::FileHandle),
     /// A fog.
     Fog(Rc<rovray_scene::Fog>),
     /// A rainbow.
@@ -180,6 +182,7 @@ impl Value {
             Value::Transform(_) => "transform",
             Value::ColourMap(_) => "color_map",
             Value::SkySphere(_) => "sky_sphere",
+            Value::File(_) => "file identifier",
             Value::Fog(_) => "fog",
             Value::Rainbow(_) => "rainbow",
             Value::Array(_) => "array",

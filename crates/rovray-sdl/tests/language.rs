@@ -453,3 +453,60 @@ fn trace_without_a_renderer_is_unsupported_not_an_error() {
         "trace() without a renderer is not supported yet"
     );
 }
+
+fn temp_options(tag: &str) -> (ParseOptions, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("rovray-io-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let o = ParseOptions {
+        working_dir: dir.clone(),
+        ..ParseOptions::default()
+    };
+    (o, dir)
+}
+
+#[test]
+fn write_then_read_back_until_end_of_file() {
+    let (o, dir) = temp_options("rw");
+    let src = r#"
+        #fopen F "data.txt" write
+        #write (F, 1.5, ",", <1, 2, 3>, ",", "\"hi\"", ",", 1234567, "\n")
+        #fclose F
+        #fopen G "data.txt" read
+        #declare N = 0;
+        #while (defined(G))
+          #read (G, V)
+          #declare N = N + 1;
+          #if (N = 1) #debug str(V, 0, 1) #end
+          #if (N = 2) #debug vstr(3, V, ",", 0, 0) #end
+          #if (N = 3) #debug V #end
+        #end
+        #debug concat(" ", str(N, 0, 0))
+    "#;
+    let out = parse_text(src, "t.pov", o);
+    assert!(out.result.is_ok(), "{:?}", out.result.err());
+    assert_eq!(out.debug_output, "1.51,2,3hi 5");
+    let text = std::fs::read_to_string(dir.join("data.txt")).unwrap();
+    assert_eq!(text, "1.5,<1,2,3> ,\"hi\",1.23457e+06\n");
+}
+
+#[test]
+fn files_outside_the_permitted_folders_are_refused() {
+    let (o, _) = temp_options("deny");
+    let out = parse_text(r#"#fopen F "/etc/passwd" read"#, "t.pov", o.clone());
+    let msg = out.result.expect_err("read outside").message;
+    assert!(msg.contains("may not be read"), "{msg}");
+    let out = parse_text(r#"#fopen F "/usr/lib/rovray-test.txt" write"#, "t.pov", o.clone());
+    assert!(out
+        .result
+        .expect_err("write outside")
+        .message
+        .contains("may not be written"));
+    let out = parse_text(r#"#include "/etc/hostname""#, "t.pov", o.clone());
+    assert!(out.result.is_err());
+    let lifted = ParseOptions {
+        io_policy: rovray_sdl::IoPolicy::Unrestricted,
+        ..o
+    };
+    let out = parse_text(r#"#fopen F "/etc/passwd" read #fclose F"#, "t.pov", lifted);
+    assert!(out.result.is_ok(), "{:?}", out.result.err());
+}

@@ -66,9 +66,10 @@ impl Parser {
                 let s = self.parse_string()?;
                 self.err(hash.span, format!("Parse halted by #error directive: {s}"))
             }
-            Fopen | Fclose | Read | Write => {
-                Err(self.diag(Diagnostic::unsupported(hash.span, &format!("#{}", k.as_str()))))
-            }
+            Fopen => self.fopen_directive(hash),
+            Fclose => self.fclose_directive(),
+            Read => self.read_directive(hash),
+            Write => self.write_directive(hash),
             _ => unreachable!("not a directive"),
         }
     }
@@ -686,6 +687,9 @@ impl Parser {
                 )),
             ));
         };
+        self.access
+            .check_read(&path)
+            .map_err(|m| self.diag(Diagnostic::error(name_tok.span, m)))?;
         let file = match self.file_cache.get(&path) {
             Some(&f) => f,
             None => {

@@ -176,7 +176,7 @@ impl Parser {
         }
     }
 
-    fn starts_string(&mut self) -> PResult<bool> {
+    pub(super) fn starts_string(&mut self) -> PResult<bool> {
         let t = self.peek()?;
         Ok(match t.kind {
             TokenKind::Str(_) => true,

@@ -13,6 +13,7 @@ mod camera;
 mod colour;
 mod directives;
 mod expr;
+mod fileio;
 mod functions;
 mod light;
 mod objects;
@@ -33,6 +34,8 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use stream::{Cond, Cursor, Pending};
+
+pub use fileio::FileHandle;
 
 /// Result of a parsing step; the first error ends the parse, as in POV-Ray.
 pub type PResult<T> = Result<T, Box<Diagnostic>>;
@@ -62,6 +65,8 @@ pub struct ParseOptions {
     pub version: Option<u32>,
     /// Resource limits.
     pub limits: Limits,
+    /// File access rules (`#include`, `#fopen`).
+    pub io_policy: crate::fileaccess::IoPolicy,
     /// The renderer's answers to `trace()`, `inside()`, `min_extent()`,
     /// `max_extent()` and `vturbulence()` (unsupported without it).
     pub services: Option<Services>,
@@ -92,6 +97,7 @@ impl Default for ParseOptions {
             version: None,
             limits: Limits::default(),
             services: None,
+            io_policy: Default::default(),
         }
     }
 }
@@ -131,6 +137,8 @@ pub struct Parser {
     /// Lexed include files by path, reused when included again.
     file_cache: HashMap<PathBuf, rovray_scene::FileId>,
     options: ParseOptions,
+    /// Which files may be read and written.
+    access: crate::fileaccess::FileAccess,
     version: LanguageVersion,
     defaults: Defaults,
     scene: Scene,
@@ -196,6 +204,12 @@ impl Parser {
             conds: Vec::new(),
             directive_block: None,
             file_cache: HashMap::new(),
+            access: crate::fileaccess::FileAccess::new(
+                options.io_policy.clone(),
+                &options.working_dir,
+                &options.working_dir,
+                &options.library_paths,
+            ),
             options,
             version,
             defaults: Defaults {
@@ -230,6 +244,10 @@ impl Parser {
 
     /// Parses the scene file at `path` (shown in messages as `name`).
     pub fn parse_file(mut self, path: PathBuf, name: String) -> ParseOutcome {
+        let scene_dir = path.parent().map(PathBuf::from).unwrap_or_default();
+        let o = &self.options;
+        self.access =
+            crate::fileaccess::FileAccess::new(o.io_policy.clone(), &scene_dir, &o.working_dir, &o.library_paths);
         let result = self.run(path, name);
         self.finish(result)
     }

@@ -395,7 +395,9 @@ impl Parser {
                 }
                 TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
                     Some(Value::Array(_)) => {
-                        let next = self.next()?;
+                        // Looking for `[` must not run a directive that
+                        // follows a whole-array value (`#declare B = A #declare …`).
+                        let next = self.with_directives_blocked(|p| p.next())?;
                         self.unget(next);
                         if !next.is(Punct::LBracket) {
                             return Ok(tok);

@@ -336,6 +336,6 @@ mod tests {
         assert_eq!(format_g(0.0001), "0.0001");
         assert_eq!(format_g(0.00001234), "1.234e-05");
         assert_eq!(format_g(-2.5), "-2.5");
-        assert_eq!(format_g(2.718281828), "2.71828");
+        assert_eq!(format_g(1.23456789), "1.23457");
     }
 }

@@ -111,9 +111,16 @@ impl Bvh {
 
     /// Calls `visit(item, limit)` for every item whose box the ray may meet
     /// before `limit`, nearer boxes first; `visit` returns the new limit
-    /// (a negative limit ends the walk).
+    /// (a negative limit ends the walk). `stack` is scratch space reused
+    /// between rays, so that no ray allocates or clears memory.
     #[inline]
-    pub fn traverse(&self, ray: &BoxRay, mut limit: f64, mut visit: impl FnMut(u32, f64) -> f64) {
+    pub fn traverse(
+        &self,
+        ray: &BoxRay,
+        mut limit: f64,
+        stack: &mut Vec<(u32, f64)>,
+        mut visit: impl FnMut(u32, f64) -> f64,
+    ) {
         if self.nodes.is_empty() {
             return;
         }
@@ -121,11 +128,9 @@ impl Bvh {
         if ray.entry(root.lo, root.hi, limit).is_none() {
             return;
         }
-        let mut stack = [(0u32, 0f64); MAX_DEPTH];
-        let mut top = 1;
-        while top > 0 {
-            top -= 1;
-            let (index, near) = stack[top];
+        stack.clear();
+        stack.push((0, 0.0));
+        while let Some((index, near)) = stack.pop() {
             if near > limit {
                 continue;
             }
@@ -151,18 +156,11 @@ impl Bvh {
                     } else {
                         ((b, tb), (a, ta))
                     };
-                    stack[top] = second;
-                    stack[top + 1] = first;
-                    top += 2;
+                    stack.push(second);
+                    stack.push(first);
                 }
-                (Some(t), None) => {
-                    stack[top] = (a, t);
-                    top += 1;
-                }
-                (None, Some(t)) => {
-                    stack[top] = (b, t);
-                    top += 1;
-                }
+                (Some(t), None) => stack.push((a, t)),
+                (None, Some(t)) => stack.push((b, t)),
                 (None, None) => {}
             }
         }
@@ -343,7 +341,7 @@ mod tests {
         ] {
             let ray = BoxRay::new(o, d);
             let mut seen = Vec::new();
-            bvh.traverse(&ray, f64::INFINITY, |i, limit| {
+            bvh.traverse(&ray, f64::INFINITY, &mut Vec::new(), |i, limit| {
                 seen.push(i);
                 limit
             });
@@ -375,7 +373,7 @@ mod tests {
         let ray = BoxRay::new(DVec3::new(-5.0, 0.0, 0.0), DVec3::X);
         let mut seen = Vec::new();
         // Stop at the first box: distance to its front face.
-        bvh.traverse(&ray, f64::INFINITY, |i, limit| {
+        bvh.traverse(&ray, f64::INFINITY, &mut Vec::new(), |i, limit| {
             seen.push(i);
             let (lo, hi) = boxes[i as usize];
             ray.entry(lo, hi, f64::INFINITY).map_or(limit, |t| limit.min(t))
@@ -404,6 +402,7 @@ mod tests {
         a.traverse(
             &BoxRay::new(DVec3::splat(-1.0), DVec3::ONE.normalize()),
             f64::INFINITY,
+            &mut Vec::new(),
             |_, l| {
                 n += 1;
                 l

@@ -149,6 +149,7 @@ pub fn nearest_hit_of(scene: &PreparedScene, node: &Node, ray: &Ray, min_t: f64,
 pub struct Scratch {
     hits: Vec<Hit>,
     prims: Vec<crate::shapes::PrimHit>,
+    stack: Vec<(u32, f64)>,
 }
 
 /// The closest hit with `min_t < t < max_t`, skipping objects by `kind`.
@@ -166,18 +167,46 @@ pub fn closest_hit(
     let box_ray = BoxRay::new(ray.origin, ray.direction);
     let mut best: Option<(Hit, u32)> = None;
     let shadow = kind == RayKind::Shadow;
+    let Scratch { hits, prims, stack } = scratch;
     let mut test = |item: u32, limit: f64| -> f64 {
         let mut limit = limit;
-        scratch.hits.clear();
-        let node = &scene.items[item as usize].node;
-        all_hits(scene, node, ray, &box_ray, kind, &mut scratch.hits, &mut scratch.prims);
-        for h in &scratch.hits {
+        let mut consider = |h: Hit| {
             let earlier = best.is_none_or(|(_, b)| item < b);
             if h.t > min_t && (h.t < limit || (h.t == limit && earlier)) {
                 limit = h.t;
-                best = Some((*h, item));
+                best = Some((h, item));
                 if shadow && scene.materials[scene.leaves[h.leaf as usize].material as usize].opaque {
-                    return -1.0;
+                    return true;
+                }
+            }
+            false
+        };
+        match &scene.items[item as usize].node {
+            // A plain primitive: its hits are considered directly.
+            Node::Leaf(i) => {
+                let l = &scene.leaves[*i as usize];
+                if skipped(scene, l, kind) {
+                    return limit;
+                }
+                prims.clear();
+                l.prim.intersect(ray, l.transform.as_deref(), prims);
+                for p in prims.iter() {
+                    if consider(Hit {
+                        t: p.t,
+                        leaf: *i,
+                        kind: p.kind,
+                    }) {
+                        return -1.0;
+                    }
+                }
+            }
+            node => {
+                hits.clear();
+                all_hits(scene, node, ray, &box_ray, kind, hits, prims);
+                for h in hits.iter() {
+                    if consider(*h) {
+                        return -1.0;
+                    }
                 }
             }
         }
@@ -190,6 +219,6 @@ pub fn closest_hit(
             return best.map(|(h, _)| h);
         }
     }
-    scene.bvh.traverse(&box_ray, limit, test);
+    scene.bvh.traverse(&box_ray, limit, stack, test);
     best.map(|(h, _)| h)
 }

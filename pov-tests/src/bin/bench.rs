@@ -1,0 +1,307 @@
+//! Renders a fixed set of scenes with rovray and with Debian POV-Ray in one
+//! run, alternating on the same machine, and prints per-scene wall time,
+//! peak memory, rovray's rays per second and the ratio rovray / POV-Ray,
+//! with the median and geometric mean of the ratios.
+//!
+//! usage: bench [--rovray PATH] [--size WxH] [--aa THRESHOLD] [--filter TEXT]
+//!              [--limit N] [--markdown FILE] [--no-corpus] [--no-generated]
+//!
+//! The set: the Debian sample scenes `docs/conformance.md` lists as exact or
+//! close, and generated scenes of 100, 10 000 and 100 000 spheres (written
+//! to a temporary folder). Both renderers get the same size and `+A`.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+struct Config {
+    rovray: PathBuf,
+    size: (u32, u32),
+    aa: String,
+    filter: Option<String>,
+    limit: usize,
+    markdown: Option<PathBuf>,
+    corpus: bool,
+    generated: bool,
+}
+
+/// What one run of a renderer cost.
+#[derive(Clone, Copy, Default)]
+struct Cost {
+    seconds: f64,
+    peak_kib: i64,
+    ok: bool,
+}
+
+/// One scene's measurements.
+struct Row {
+    name: String,
+    rovray: Cost,
+    povray: Cost,
+    rays_per_second: Option<f64>,
+}
+
+fn usage() -> ! {
+    eprintln!(
+        "usage: bench [--rovray PATH] [--size WxH] [--aa T] [--filter TEXT] [--limit N] [--markdown FILE] [--no-corpus] [--no-generated]"
+    );
+    std::process::exit(2)
+}
+
+fn config() -> Config {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut c = Config {
+        rovray: root.join("target/release/rovray"),
+        size: (1280, 960),
+        aa: "0.3".into(),
+        filter: None,
+        limit: usize::MAX,
+        markdown: None,
+        corpus: true,
+        generated: true,
+    };
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut i = 0;
+    while i < args.len() {
+        match args[i].as_str() {
+            "--no-corpus" => {
+                c.corpus = false;
+                i += 1;
+                continue;
+            }
+            "--no-generated" => {
+                c.generated = false;
+                i += 1;
+                continue;
+            }
+            _ => {}
+        }
+        let val = args.get(i + 1).cloned().unwrap_or_else(|| usage());
+        match args[i].as_str() {
+            "--rovray" => c.rovray = PathBuf::from(val),
+            "--size" => {
+                let (w, h) = val.split_once('x').unwrap_or_else(|| usage());
+                c.size = (
+                    w.parse().unwrap_or_else(|_| usage()),
+                    h.parse().unwrap_or_else(|_| usage()),
+                );
+            }
+            "--aa" => c.aa = val,
+            "--filter" => c.filter = Some(val),
+            "--limit" => c.limit = val.parse().unwrap_or_else(|_| usage()),
+            "--markdown" => c.markdown = Some(PathBuf::from(val)),
+            _ => usage(),
+        }
+        i += 2;
+    }
+    c
+}
+
+/// Runs a command to completion; wall time and the child's peak resident
+/// memory (from `wait4`).
+fn measure(cmd: &mut Command) -> (Cost, String) {
+    let start = Instant::now();
+    let child = cmd
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn();
+    let Ok(mut child) = child else {
+        return (Cost::default(), String::new());
+    };
+    let mut stderr = String::new();
+    if let Some(mut e) = child.stderr.take() {
+        use std::io::Read;
+        let _ = e.read_to_string(&mut stderr);
+    }
+    let mut status = 0;
+    // SAFETY: rusage is plain data filled in by the kernel; the pid is our child's.
+    let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
+    let pid = child.id() as libc::pid_t;
+    let r = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
+    let seconds = start.elapsed().as_secs_f64();
+    let ok = r == pid && libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0;
+    (
+        Cost {
+            seconds,
+            peak_kib: usage.ru_maxrss,
+            ok,
+        },
+        stderr,
+    )
+}
+
+/// Rays per second from rovray's statistics line.
+fn rays_per_second(stderr: &str) -> Option<f64> {
+    let line = stderr.lines().find(|l| l.contains("rays/s"))?;
+    let before = line.split(" M rays/s").next()?;
+    let n: f64 = before.rsplit('(').next()?.trim().parse().ok()?;
+    Some(n * 1e6)
+}
+
+/// Sample scenes marked exact or close in docs/conformance.md.
+fn corpus_scenes(root: &Path) -> Vec<PathBuf> {
+    let text = std::fs::read_to_string(root.join("docs/conformance.md")).unwrap_or_default();
+    let base = Path::new("/usr/share/povray-3.7/scenes");
+    let latest = text.rsplit("## Latest run").next().unwrap_or("");
+    latest
+        .lines()
+        .filter_map(|l| {
+            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
+            (cells.len() > 3 && (cells[2] == "exact" || cells[2] == "close")).then(|| base.join(cells[1]))
+        })
+        .collect()
+}
+
+/// Writes a scene of `n` spheres on a grid covering the same area for any `n`.
+fn sphere_scene(dir: &Path, n: usize) -> PathBuf {
+    let side = (n as f64).sqrt().ceil() as usize;
+    let step = 20.0 / side as f64;
+    let mut s = String::from(
+        "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { location <0, 14, -18> look_at <0, 0, 0> }\n\
+         light_source { <10, 30, -20> rgb 1 }\nplane { y, 0 pigment { rgb 0.8 } }\n",
+    );
+    for i in 0..n {
+        let x = -10.0 + step * ((i % side) as f64 + 0.5);
+        let z = -10.0 + step * ((i / side) as f64 + 0.5);
+        s.push_str(&format!(
+            "sphere {{ <{x:.5}, {r:.5}, {z:.5}>, {r:.5} pigment {{ rgb <1, 0.5, 0.2> }} finish {{ phong 0.5 }} }}\n",
+            r = step * 0.45
+        ));
+    }
+    let p = dir.join(format!("spheres_{n}.pov"));
+    std::fs::write(&p, s).expect("write generated scene");
+    p
+}
+
+fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
+    let dir = scene.parent().unwrap_or(Path::new("."));
+    let name = scene.file_name().unwrap_or_default().to_string_lossy().to_string();
+    let (w, h) = c.size;
+    let common = [
+        format!("+I{name}"),
+        format!("+W{w}"),
+        format!("+H{h}"),
+        format!("+A{}", c.aa),
+    ];
+    let (rovray, err) = measure(
+        Command::new(&c.rovray)
+            .args(&common)
+            .arg(format!("+O{}", work.join("rov.png").display()))
+            .current_dir(dir),
+    );
+    let (povray, _) = measure(
+        Command::new("povray")
+            .args(&common)
+            .args(["-D", "+L/usr/share/povray-3.7/include"])
+            .arg(format!("+O{}", work.join("pov.png").display()))
+            .current_dir(dir),
+    );
+    let shown = scene
+        .strip_prefix("/usr/share/povray-3.7/scenes")
+        .unwrap_or(scene)
+        .display()
+        .to_string();
+    Row {
+        name: shown,
+        rovray,
+        povray,
+        rays_per_second: rays_per_second(&err),
+    }
+}
+
+fn median(v: &mut [f64]) -> f64 {
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() {
+        return f64::NAN;
+    }
+    let m = v.len() / 2;
+    if v.len() % 2 == 1 {
+        v[m]
+    } else {
+        (v[m - 1] + v[m]) / 2.0
+    }
+}
+
+fn main() {
+    let c = config();
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    if !c.rovray.exists() {
+        eprintln!(
+            "bench: no rovray at {} (cargo build --release first)",
+            c.rovray.display()
+        );
+        std::process::exit(1);
+    }
+    let work = std::env::temp_dir().join(format!("rovray-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&work).expect("work folder");
+    let mut scenes = Vec::new();
+    if c.corpus {
+        scenes.extend(corpus_scenes(&root));
+    }
+    if c.generated {
+        for n in [100, 10_000, 100_000] {
+            scenes.push(sphere_scene(&work, n));
+        }
+    }
+    if let Some(f) = &c.filter {
+        scenes.retain(|s| s.to_string_lossy().contains(f.as_str()));
+    }
+    scenes.truncate(c.limit);
+    let mut rows = Vec::new();
+    println!(
+        "{:<48} {:>9} {:>9} {:>7} {:>10} {:>10} {:>8}",
+        "scene", "rovray s", "povray s", "ratio", "rov MiB", "pov MiB", "Mrays/s"
+    );
+    for s in &scenes {
+        let r = run_scene(&c, s, &work);
+        let ratio = r.rovray.seconds / r.povray.seconds;
+        println!(
+            "{:<48} {:>9.3} {:>9.3} {:>7.3} {:>10.1} {:>10.1} {:>8}{}",
+            r.name,
+            r.rovray.seconds,
+            r.povray.seconds,
+            ratio,
+            r.rovray.peak_kib as f64 / 1024.0,
+            r.povray.peak_kib as f64 / 1024.0,
+            r.rays_per_second.map_or("-".into(), |x| format!("{:.2}", x / 1e6)),
+            if r.rovray.ok && r.povray.ok { "" } else { "  (failed)" }
+        );
+        rows.push(r);
+    }
+    let mut ratios: Vec<f64> = rows
+        .iter()
+        .filter(|r| r.rovray.ok && r.povray.ok)
+        .map(|r| r.rovray.seconds / r.povray.seconds)
+        .collect();
+    let geomean = (ratios.iter().map(|r| r.ln()).sum::<f64>() / ratios.len().max(1) as f64).exp();
+    let slower = ratios.iter().filter(|&&r| r > 1.0).count();
+    let med = median(&mut ratios);
+    println!(
+        "\n{} scenes; ratio rovray/POV-Ray: median {med:.3}, geometric mean {geomean:.3}, slower than POV-Ray: {slower}",
+        ratios.len()
+    );
+    if let Some(md) = &c.markdown {
+        let mut s = format!(
+            "Size {}x{}, `+A{}`; {} scenes; ratio rovray/POV-Ray: median **{med:.3}**, geometric mean **{geomean:.3}**, \
+             scenes slower than POV-Ray: **{slower}**.\n\n| scene | rovray s | POV-Ray s | ratio | rovray MiB | POV-Ray MiB | rovray Mrays/s |\n|---|---|---|---|---|---|---|\n",
+            c.size.0,
+            c.size.1,
+            c.aa,
+            ratios.len()
+        );
+        for r in &rows {
+            s.push_str(&format!(
+                "| {} | {:.3} | {:.3} | {:.3} | {:.1} | {:.1} | {} |\n",
+                r.name,
+                r.rovray.seconds,
+                r.povray.seconds,
+                r.rovray.seconds / r.povray.seconds,
+                r.rovray.peak_kib as f64 / 1024.0,
+                r.povray.peak_kib as f64 / 1024.0,
+                r.rays_per_second.map_or("-".into(), |x| format!("{:.2}", x / 1e6))
+            ));
+        }
+        std::fs::write(md, s).expect("write markdown");
+    }
+    let _ = std::fs::remove_dir_all(&work);
+}

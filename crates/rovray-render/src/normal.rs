@@ -88,3 +88,37 @@ pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVe
     }
     np.normalize()
 }
+
+/// [`perturb`] for a layer inside texture maps: the normal is carried into
+/// the space of each enclosing map pattern (`warps`, outermost first),
+/// perturbed at pattern point `q`, and carried back.
+pub fn perturb_warped(
+    ctx: &PatternContext,
+    normal: &Normal,
+    q: DVec3,
+    n: DVec3,
+    warps: &[&rovray_scene::Pattern],
+) -> DVec3 {
+    if warps.is_empty() {
+        return perturb(ctx, normal, q, n);
+    }
+    let mut m = n;
+    for pattern in warps {
+        for w in &pattern.warps {
+            if let Warp::Transform(t) = w {
+                m = t.inverse_normal(m);
+            }
+        }
+        m = m.normalize();
+    }
+    let mut m = perturb(ctx, normal, q, m);
+    for pattern in warps.iter().rev() {
+        for w in pattern.warps.iter().rev() {
+            if let Warp::Transform(t) = w {
+                m = t.normal(m);
+            }
+        }
+        m = m.normalize();
+    }
+    m
+}

@@ -123,7 +123,7 @@ pub fn value(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> (f32, DVec3) 
 pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
     let gen = ctx.generator(pattern);
     match &pattern.kind {
-        PatternKind::Plain => 0.0,
+        PatternKind::Plain | PatternKind::Average => 0.0,
         PatternKind::Checker => {
             let k = (p.x + EPS).floor() + (p.y + EPS).floor() + (p.z + EPS).floor();
             if (k as i64).rem_euclid(2) == 1 {

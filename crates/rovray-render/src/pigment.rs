@@ -1,14 +1,19 @@
 //! Evaluating pigments at a point: pattern value, then map lookup; maps of
 //! pigments are evaluated at the pattern-space point, as in POV-Ray.
 
-use crate::pattern::{value, PatternContext};
+use crate::pattern::{value, warp_point, PatternContext};
 use glam::DVec3;
-use rovray_scene::{BlendMap, Pigment, Rgbft};
+use rovray_scene::{BlendMap, PatternKind, Pigment, Rgbft};
 
 /// The pigment's colour at world point `p`.
 pub fn evaluate(ctx: &PatternContext, pigment: &Pigment, p: DVec3) -> Rgbft {
     match pigment {
         Pigment::Solid(c) => *c,
+        Pigment::Colours { pattern, map } if pattern.kind == PatternKind::Average => average(map, |c| *c),
+        Pigment::Pigments { pattern, map } if pattern.kind == PatternKind::Average => {
+            let q = warp_point(pattern, p);
+            average(map, |sub| evaluate(ctx, sub, q))
+        }
         Pigment::Colours { pattern, map } => {
             let (v, _) = value(ctx, pattern, p);
             lookup(map, v, |c| *c)
@@ -18,6 +23,26 @@ pub fn evaluate(ctx: &PatternContext, pigment: &Pigment, p: DVec3) -> Rgbft {
             lookup(map, v, |sub| evaluate(ctx, sub, q))
         }
     }
+}
+
+/// `average`: the entries mixed by their values (weights).
+fn average<T>(map: &BlendMap<T>, colour: impl Fn(&T) -> Rgbft) -> Rgbft {
+    let mut sum = [0.0f32; 5];
+    let mut total = 0.0f32;
+    for (w, e) in &map.entries {
+        let c = colour(e).to_array();
+        for i in 0..5 {
+            sum[i] += *w * c[i];
+        }
+        total += *w;
+    }
+    Rgbft::new(
+        sum[0] / total,
+        sum[1] / total,
+        sum[2] / total,
+        sum[3] / total,
+        sum[4] / total,
+    )
 }
 
 /// The two map entries that bracket `v` (the same index twice when one

@@ -57,6 +57,8 @@ impl Default for Crackle {
 pub enum PatternKind {
     /// No pattern (a `normal { }` with only modifiers): value 0, no perturbation.
     Plain,
+    /// `average`: the map's entries mixed by their weights (value 0 itself).
+    Average,
     /// `checker`: alternates 0 and 1 on unit cubes.
     Checker,
     /// `hexagon`: 0, 1, 2 on a hexagonal tiling of the xz plane.

@@ -164,24 +164,51 @@ impl Layer {
     }
 }
 
-/// A texture: one or more layers, bottom layer first (as written).
+/// A texture: one or more layers, bottom layer first (as written), or a
+/// patterned texture (`texture_map`, `checker texture{…} texture{…}`,
+/// `average`) whose entries are whole textures.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Texture {
-    /// The layers.
+    /// The layers (unused when `map` is set).
     pub layers: Vec<Layer>,
+    /// A patterned texture.
+    pub map: Option<Box<TextureMap>>,
+}
+
+/// A pattern choosing between (or averaging) whole textures.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TextureMap {
+    /// The pattern (for `average`, only its warps are used).
+    pub pattern: Pattern,
+    /// `average`: the entries are mixed by weight instead of by pattern.
+    pub average: bool,
+    /// The entries.
+    pub entries: BlendMap<Texture>,
 }
 
 impl Default for Texture {
     fn default() -> Self {
         Texture {
             layers: vec![Layer::default()],
+            map: None,
         }
     }
 }
 
 impl Texture {
-    /// Applies a transformation to every layer.
+    /// A plain texture of these layers.
+    pub fn layered(layers: Vec<Layer>) -> Self {
+        Texture { layers, map: None }
+    }
+
+    /// Applies a transformation to every layer, or to the pattern of a
+    /// patterned texture (its entries are evaluated at the pattern's point,
+    /// so they are not transformed themselves, as in POV-Ray).
     pub fn transform(&mut self, t: &Transform) {
+        if let Some(m) = &mut self.map {
+            m.pattern.transform(t);
+            return;
+        }
         for l in &mut self.layers {
             l.transform(t);
         }
@@ -189,7 +216,10 @@ impl Texture {
 
     /// Whether some layer may let light through (decides shadow tests).
     pub fn may_be_transparent(&self) -> bool {
-        self.layers.iter().any(|l| l.pigment.may_be_transparent())
+        match &self.map {
+            Some(m) => m.entries.entries.iter().any(|(_, t)| t.may_be_transparent()),
+            None => self.layers.iter().any(|l| l.pigment.may_be_transparent()),
+        }
     }
 }
 

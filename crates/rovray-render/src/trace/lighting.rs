@@ -9,9 +9,10 @@ use super::{interior_fade, metallic_tint, Tracer};
 use crate::interior::InteriorStack;
 use crate::intersect::closest_hit;
 use crate::pigment;
+use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
 use glam::DVec3;
-use rovray_scene::{AreaLight, Finish, LightKind, LightSource, Rgb};
+use rovray_scene::{AreaLight, Finish, LightKind, LightSource, Rgb, Texture};
 
 /// Shadow rays ignore hits this close to either end.
 const SHADOW_TOLERANCE: f64 = 1e-3;
@@ -453,13 +454,7 @@ impl Tracer<'_> {
             } else {
                 0.0
             };
-            for layer in &mat.texture.layers {
-                let c = pigment::evaluate(&prepared.patterns, &layer.pigment, q);
-                colour *= c.transmittance();
-                if interior.caustics != 0.0 {
-                    colour *= 1.0 + cos.powf(45.0 * interior.caustics as f64) as f32;
-                }
-            }
+            colour *= texture_filter(prepared, &mat.texture, q, cos, interior.caustics);
             if fogged && !colour.is_near_zero(1e-10) && inside.is_hollow(&prepared.interior_hollow) {
                 colour *= self.fog_transmittance(&ray, hit.t);
             }
@@ -479,6 +474,43 @@ impl Tracer<'_> {
             to_light -= hit.t;
         }
     }
+}
+
+/// How much light a texture lets through at pattern point `q` (the
+/// product over its layers; texture maps blend their entries' filters).
+/// `caustics` brightens the light by the angle `cos` to the surface.
+fn texture_filter(prepared: &PreparedScene, texture: &Texture, q: DVec3, cos: f64, caustics: f32) -> Rgb {
+    let patterns = &prepared.patterns;
+    if let Some(map) = &texture.map {
+        let entries = &map.entries.entries;
+        if map.average {
+            let q = crate::pattern::warp_point(&map.pattern, q);
+            let mut sum = Rgb::BLACK;
+            let mut total = 0.0f32;
+            for (w, t) in entries {
+                sum += texture_filter(prepared, t, q, cos, caustics) * *w;
+                total += *w;
+            }
+            return sum / total;
+        }
+        let (v, q) = crate::pattern::value(patterns, &map.pattern, q);
+        let (prev, cur, f) = pigment::search(&map.entries, v);
+        let c = texture_filter(prepared, &entries[cur].1, q, cos, caustics);
+        if prev == cur {
+            return c;
+        }
+        let c2 = texture_filter(prepared, &entries[prev].1, q, cos, caustics);
+        return c * f + c2 * (1.0 - f);
+    }
+    let mut colour = Rgb::WHITE;
+    for layer in &texture.layers {
+        let c = pigment::evaluate(patterns, &layer.pigment, q);
+        colour *= c.transmittance();
+        if caustics != 0.0 {
+            colour *= 1.0 + cos.powf(45.0 * caustics as f64) as f32;
+        }
+    }
+    colour
 }
 
 /// The fixed inputs of one area-light shadow evaluation.

@@ -12,7 +12,7 @@ use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
 use crate::{normal, pigment};
 use glam::DVec3;
-use rovray_scene::{Behaviour, Finish, Rgb, Rgbft, Scene};
+use rovray_scene::{Behaviour, Finish, Rgb, Rgbft, Scene, Texture};
 
 /// Hits closer than this along a ray are ignored (self-intersection guard).
 pub const MIN_ISECT_DEPTH: f64 = 1e-4;
@@ -54,6 +54,19 @@ impl RayStats {
     }
 }
 
+/// What shading a hit needs besides its texture.
+struct SurfacePoint<'r> {
+    ray: &'r Ray,
+    kind: RayKind,
+    hit: &'r Hit,
+    point: DVec3,
+    /// Unit normal facing the viewer (before any normal perturbation).
+    normal: DVec3,
+    level: u32,
+    weight: f32,
+    stack: &'r InteriorStack,
+}
+
 /// A recorded reflection of one texture layer, traced after transmission.
 #[derive(Clone, Copy)]
 struct PendingReflection {
@@ -82,8 +95,11 @@ pub struct Tracer<'a> {
     random_index: usize,
     /// Scratch grid of area-light samples.
     area_grid: Vec<Option<Rgb>>,
-    /// Each light's shadowed colour at the current intersection.
-    light_cache: Vec<Option<Rgb>>,
+    /// Each light's shadowed colour, per intersection of the current ray
+    /// tree (indexed by `depth`).
+    light_caches: Vec<Vec<Option<Rgb>>>,
+    /// Number of intersections being shaded (nesting of `surface_colour`).
+    depth: usize,
 }
 
 /// 1 − f − t (3.7) or the legacy formula.
@@ -125,7 +141,8 @@ impl<'a> Tracer<'a> {
             background: atmosphere::Background::new(scene, alpha),
             random_index: 0,
             area_grid: Vec::new(),
-            light_cache: Vec::new(),
+            light_caches: Vec::new(),
+            depth: 0,
         }
     }
 
@@ -214,7 +231,6 @@ impl<'a> Tracer<'a> {
         stack: &InteriorStack,
     ) -> TraceColour {
         let prepared = self.prepared;
-        let settings = &self.scene.settings;
         let d = ray.direction;
         let p = ray.at(hit.t);
         let leaf = &prepared.leaves[hit.leaf as usize];
@@ -224,9 +240,98 @@ impl<'a> Tracer<'a> {
         let n = if from_inside { -outward } else { outward };
         let mat = &prepared.materials[leaf.material as usize];
         let texture = match (&mat.interior_texture, from_inside) {
-            (Some(t), true) => t.clone(),
-            _ => mat.texture.clone(),
+            (Some(t), true) => t,
+            _ => &mat.texture,
         };
+        // Each intersection has its own light colour cache, shared by all
+        // the textures of a texture map at it.
+        if self.light_caches.len() <= self.depth {
+            self.light_caches.push(Vec::new());
+        }
+        let slot = &mut self.light_caches[self.depth];
+        slot.clear();
+        slot.resize(self.scene.lights.len(), None);
+        self.depth += 1;
+        let at = SurfacePoint {
+            ray,
+            kind,
+            hit,
+            point: p,
+            normal: n,
+            level,
+            weight,
+            stack,
+        };
+        let mut warps = Vec::new();
+        let c = self.texture_colour(texture, p, &mut warps, &at);
+        self.depth -= 1;
+        c
+    }
+
+    /// The lit colour of a texture evaluated at pattern point `q` (the hit
+    /// point, or where the patterns of enclosing texture maps put it).
+    fn texture_colour<'t>(
+        &mut self,
+        texture: &'t Texture,
+        q: DVec3,
+        warps: &mut Vec<&'t rovray_scene::Pattern>,
+        at: &SurfacePoint,
+    ) -> TraceColour {
+        let Some(map) = &texture.map else {
+            return self.lighted_texture(texture, q, warps, at);
+        };
+        let patterns = &self.prepared.patterns;
+        warps.push(&map.pattern);
+        let entries = &map.entries.entries;
+        let result = if map.average {
+            let q = crate::pattern::warp_point(&map.pattern, q);
+            let mut sum = TraceColour::default();
+            let mut total = 0.0f32;
+            for (w, t) in entries {
+                let c = self.texture_colour(t, q, warps, at);
+                sum.rgb += c.rgb * *w;
+                sum.t += c.t * *w;
+                total += *w;
+            }
+            TraceColour {
+                rgb: sum.rgb / total,
+                t: sum.t / total,
+            }
+        } else {
+            let (v, q) = crate::pattern::value(patterns, &map.pattern, q);
+            let (prev, cur, f) = pigment::search(&map.entries, v);
+            let c = self.texture_colour(&entries[cur].1, q, warps, at);
+            if prev == cur {
+                c
+            } else {
+                let c2 = self.texture_colour(&entries[prev].1, q, warps, at);
+                let (v1, v2) = (f, 1.0 - f);
+                TraceColour {
+                    rgb: c.rgb * v1 + c2.rgb * v2,
+                    t: c.t * v1 + c2.t * v2,
+                }
+            }
+        };
+        warps.pop();
+        result
+    }
+
+    /// A plain (layered) texture: layers top down, then transmission and
+    /// the recorded reflections. Patterns are evaluated at `q`; lighting,
+    /// reflection and refraction happen at the real hit point.
+    fn lighted_texture(
+        &mut self,
+        texture: &Texture,
+        q: DVec3,
+        warps: &[&rovray_scene::Pattern],
+        at: &SurfacePoint,
+    ) -> TraceColour {
+        let prepared = self.prepared;
+        let settings = &self.scene.settings;
+        let (ray, p, n, stack, weight) = (at.ray, at.point, at.normal, at.stack, at.weight);
+        let d = ray.direction;
+        let leaf = &prepared.leaves[at.hit.leaf as usize];
+        let mat = &prepared.materials[leaf.material as usize];
 
         let mut result = Rgb::BLACK;
         let mut fil = Rgb::WHITE;
@@ -234,15 +339,13 @@ impl<'a> Tracer<'a> {
         let mut reflections = [None::<PendingReflection>; MAX_LAYERS];
         let mut top_finish: Option<&Finish> = None;
         let mut top_normal = n;
-        let mut light_cache = std::mem::take(&mut self.light_cache);
-        light_cache.clear();
-        light_cache.resize(self.scene.lights.len(), None);
+        let mut light_cache = std::mem::take(&mut self.light_caches[self.depth - 1]);
         for (i, layer) in texture.layers.iter().rev().enumerate().take(MAX_LAYERS) {
             if trans <= settings.adc_bailout {
                 break;
             }
             let nl = match &layer.normal {
-                Some(bumps) => normal::perturb(&prepared.patterns, bumps, p, n),
+                Some(bumps) => normal::perturb_warped(&prepared.patterns, bumps, q, n, warps),
                 None => n,
             };
             if top_finish.is_none() {
@@ -250,7 +353,7 @@ impl<'a> Tracer<'a> {
                 top_normal = nl;
             }
             let cos_i = -d.dot(nl);
-            let c = pigment::evaluate(&prepared.patterns, &layer.pigment, p);
+            let c = pigment::evaluate(&prepared.patterns, &layer.pigment, q);
             let f = &layer.finish;
             let w = weight * trans;
             let (amount, r_weight) = self.reflectivity(f, cos_i, c.rgb(), mat.interior, stack, w);
@@ -285,14 +388,14 @@ impl<'a> Tracer<'a> {
             }
             trans = fil.grey().abs().min(1.0);
         }
+        self.light_caches[self.depth - 1] = light_cache;
 
-        self.light_cache = light_cache;
         let mut out_t = 0.0f32;
         let mut tir = false;
         if trans > settings.adc_bailout {
             let tw = weight * fil.max_abs();
             if let Some(tf) = top_finish {
-                let (col, was_tir, fade) = self.transmit(ray, kind, hit, p, top_normal, level, tw, stack, tf);
+                let (col, was_tir, fade) = self.transmit(ray, at.kind, at.hit, p, top_normal, at.level, tw, stack, tf);
                 tir = was_tir;
                 if tir {
                     result += fade * col.rgb;
@@ -307,7 +410,7 @@ impl<'a> Tracer<'a> {
             if tir && (r.normal - top_normal).abs().max_element() <= 1e-10 {
                 continue;
             }
-            let col = self.reflect(ray, p, r.normal, n, level, r.weight, stack);
+            let col = self.reflect(ray, p, r.normal, n, at.level, r.weight, stack);
             let col = if r.exponent != 1.0 {
                 col.map(|x| x.max(0.0).powf(1.0 / r.exponent))
             } else {

@@ -112,13 +112,11 @@ struct Defaults {
 
 impl Defaults {
     fn texture(&self) -> Texture {
-        Texture {
-            layers: vec![rovray_scene::Layer {
-                pigment: self.pigment.clone(),
-                normal: self.normal.clone(),
-                finish: self.finish.clone(),
-            }],
-        }
+        Texture::layered(vec![rovray_scene::Layer {
+            pigment: self.pigment.clone(),
+            normal: self.normal.clone(),
+            finish: self.finish.clone(),
+        }])
     }
 }
 

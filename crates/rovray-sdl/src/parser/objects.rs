@@ -435,9 +435,8 @@ impl Parser {
                     let new = self.parse_texture_body()?;
                     let tex = match obj.texture.take() {
                         Some(old) => {
-                            let mut t = Arc::try_unwrap(old).unwrap_or_else(|t| (*t).clone());
-                            t.layers.extend(new.layers);
-                            t
+                            let old = Arc::try_unwrap(old).unwrap_or_else(|t| (*t).clone());
+                            self.stack_layers(t, vec![old, new])?
                         }
                         None => new,
                     };

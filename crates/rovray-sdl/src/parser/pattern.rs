@@ -135,6 +135,7 @@ impl Parser {
             Ripples => PatternKind::Ripples,
             Waves => PatternKind::Waves,
             Quilted => PatternKind::Quilted(1.0, 1.0),
+            Average => PatternKind::Average,
             _ => return Err(self.diag(Diagnostic::unsupported(t.span, &format!("the {} pattern", k.as_str())))),
         })
     }

@@ -626,6 +626,9 @@ impl Parser {
     /// A token that does not fit is an identifier holding an unsupported
     /// feature: that feature is the problem to report.
     fn unsupported_found(&self, found: Tok) -> PResult<()> {
+        if found.is_kw(Keyword::Function) {
+            return Err(self.diag(Diagnostic::unsupported(found.span, "function")));
+        }
         if let TokenKind::Ident(sym) = found.kind {
             if let Some(Value::Unsupported(d)) = self.scopes.lookup(sym) {
                 return Err(self.unsupported_use(sym, found, d));

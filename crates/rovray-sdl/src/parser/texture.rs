@@ -523,6 +523,11 @@ impl Parser {
 
     /// `texture { … }` after the `{`.
     pub(super) fn parse_texture_body(&mut self) -> PResult<Texture> {
+        self.texture_body_until(Punct::RBrace)
+    }
+
+    /// A texture body up to `end` (`}`, or `]` in a texture_map entry).
+    fn texture_body_until(&mut self, end: Punct) -> PResult<Texture> {
         use Keyword::*;
         let mut tex = self.defaults.texture();
         let t = self.next()?;
@@ -531,16 +536,14 @@ impl Parser {
                 Some(Value::Texture(x)) => tex = (*x).clone(),
                 _ => self.unget(t),
             },
-            TokenKind::Keyword(k) if is_pattern_keyword(k) => {
-                return Err(self.diag(Diagnostic::unsupported(t.span, "patterned textures (texture_map)")));
-            }
+            TokenKind::Keyword(k) if is_pattern_keyword(k) => return self.patterned_texture(t),
             _ => self.unget(t),
         }
         loop {
             let t = self.next()?;
             let top = tex.layers.last_mut().expect("a texture has a layer");
             match t.kind {
-                TokenKind::Punct(Punct::RBrace) => return Ok(tex),
+                TokenKind::Punct(p) if p == end => return Ok(tex),
                 TokenKind::Keyword(Pigment) => {
                     self.expect_open("pigment")?;
                     let base = std::mem::take(&mut top.pigment);
@@ -574,20 +577,144 @@ impl Parser {
         }
     }
 
+    /// A patterned texture after its pattern keyword `t`: list items
+    /// (`checker texture {…} texture {…}`) or a `texture_map`, pattern
+    /// modifiers and transformations, up to the closing `}`.
+    fn patterned_texture(&mut self, t: Tok) -> PResult<Texture> {
+        let kind = self.pattern_head(t)?;
+        let average = kind == PatternKind::Average;
+        let n = list_size(&kind);
+        let mut pattern = Pattern::new(kind);
+        let mut entries: Option<BlendMap<Texture>> = None;
+        if n > 0 {
+            let mut items = Vec::new();
+            while items.len() < n {
+                if !items.is_empty() {
+                    self.opt_comma()?;
+                }
+                if self.accept_kw(Keyword::Texture)?.is_none() {
+                    break;
+                }
+                self.expect_open("texture")?;
+                items.push((items.len() as f32, self.parse_texture_body()?));
+            }
+            if !items.is_empty() {
+                entries = Some(BlendMap { entries: items });
+            }
+        }
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Keyword(k) if is_transform_keyword(k) => {
+                    let (_, tr) = self.parse_transform_statement(t)?;
+                    pattern.transform(&tr);
+                }
+                TokenKind::Keyword(Keyword::TextureMap) => {
+                    if n > 0 {
+                        return self.err(t.span, "Cannot use texture_map with this pattern type.");
+                    }
+                    entries = Some(self.parse_texture_map()?);
+                }
+                TokenKind::Keyword(k) if is_pattern_modifier(k) => self.pattern_modifier(k, t, &mut pattern)?,
+                _ => return self.no_matching("texture", t),
+            }
+        }
+        let Some(entries) = entries else {
+            return self.err(t.span, "Patterned texture must have texture_map.");
+        };
+        Ok(Texture {
+            layers: vec![rovray_scene::Layer::default()],
+            map: Some(Box::new(rovray_scene::TextureMap {
+                pattern,
+                average,
+                entries,
+            })),
+        })
+    }
+
+    /// `texture_map { [v TEXTURE] … }` (keyword read): each entry is a
+    /// texture body, or a texture identifier.
+    fn parse_texture_map(&mut self) -> PResult<BlendMap<Texture>> {
+        self.expect_open("texture_map")?;
+        let mut entries = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Punct(Punct::LBracket) => {
+                    let v = self.parse_float()? as f32;
+                    self.opt_comma()?;
+                    let tex = self.texture_until_bracket()?;
+                    entries.push((v, tex));
+                }
+                _ => return self.no_matching("texture_map", t),
+            }
+        }
+        if entries.is_empty() {
+            let at = self.peek()?.span;
+            return self.err(at, "Must have at least one entry in texture_map.");
+        }
+        Ok(BlendMap { entries })
+    }
+
+    /// The texture of a map entry, up to its `]`: a texture identifier,
+    /// one or more `texture { }` blocks, or a bare texture body.
+    fn texture_until_bracket(&mut self) -> PResult<Texture> {
+        let t = self.next()?;
+        let tex = match t.kind {
+            TokenKind::Keyword(Keyword::Texture) => {
+                self.unget(t);
+                let mut layers: Vec<Texture> = Vec::new();
+                while self.accept_kw(Keyword::Texture)?.is_some() {
+                    self.expect_open("texture")?;
+                    layers.push(self.parse_texture_body()?);
+                }
+                self.stack_layers(t, layers)?
+            }
+            TokenKind::Ident(sym) if matches!(self.scopes.lookup(sym), Some(Value::Texture(_))) => {
+                let Some(Value::Texture(x)) = self.scopes.lookup(sym).cloned() else {
+                    unreachable!("checked above")
+                };
+                (*x).clone()
+            }
+            // A bare texture body: `[0.2 pigment { … } finish { … }]`.
+            _ => {
+                self.unget(t);
+                return self.texture_body_until(Punct::RBracket);
+            }
+        };
+        self.expect(Punct::RBracket)?;
+        Ok(tex)
+    }
+
+    /// Textures written one after another, layered bottom first.
+    pub(super) fn stack_layers(&mut self, at: Tok, textures: Vec<Texture>) -> PResult<Texture> {
+        let mut it = textures.into_iter();
+        let mut tex = it.next().unwrap_or_default();
+        for t in it {
+            if tex.map.is_some() || t.map.is_some() {
+                return Err(self.diag(Diagnostic::unsupported(at.span, "layers over a patterned texture")));
+            }
+            tex.layers.extend(t.layers);
+        }
+        Ok(tex)
+    }
+
     /// One or more `texture { }` blocks (the first keyword read): a layered texture.
     pub(super) fn parse_layered_textures(&mut self) -> PResult<Texture> {
+        let at = self.peek()?;
         self.expect_open("texture")?;
-        let mut tex = self.parse_texture_body()?;
+        let mut textures = vec![self.parse_texture_body()?];
         // Peeking must not run a following directive before this value is bound.
         while self
             .with_directives_blocked(|p| p.accept_kw(Keyword::Texture))?
             .is_some()
         {
             self.expect_open("texture")?;
-            let upper = self.parse_texture_body()?;
-            tex.layers.extend(upper.layers);
+            textures.push(self.parse_texture_body()?);
         }
-        Ok(tex)
+        self.stack_layers(at, textures)
     }
 
     /// `interior { … }` after the `{`.

@@ -38,6 +38,19 @@ fn skipped(scene: &PreparedScene, leaf: &Leaf, kind: RayKind) -> bool {
     }
 }
 
+/// POV-Ray's bounding box test: the ray enters the box before `max_t`
+/// and leaves it beyond the minimum hit depth.
+fn crosses_box(ray: &BoxRay, lo: DVec3, hi: DVec3, max_t: f64) -> bool {
+    let t1 = (lo - ray.origin) * ray.inv_dir;
+    let t2 = (hi - ray.origin) * ray.inv_dir;
+    let tmin = t1.min(t2).max_element();
+    let tmax = t1.max(t2).min_element();
+    tmin <= tmax && tmin < max_t && tmax > BOUND_MIN_DEPTH
+}
+
+/// Hits of a bound object closer than this do not count.
+const BOUND_MIN_DEPTH: f64 = 1e-4;
+
 /// Whether `p` lies in the bounds (always, for unbounded).
 fn contains(bounds: &Option<Aabb>, p: DVec3) -> bool {
     bounds.is_none_or(|(lo, hi)| p.cmpge(lo).all() && p.cmple(hi).all())
@@ -50,6 +63,7 @@ pub fn inside(scene: &PreparedScene, node: &Node, p: DVec3) -> bool {
             let l = &scene.leaves[*i as usize];
             l.prim.inside(p, l.transform.as_deref()) != l.inside_inverted
         }
+        Node::Clipped { inner, clips, .. } => clips.iter().all(|c| inside(scene, c, p)) && inside(scene, inner, p),
         Node::Csg { op, children, bounds } => {
             let inside_child = |(c, b): (&Node, &Option<Aabb>)| contains(b, p) && inside(scene, c, p);
             let mut pairs = children.iter().zip(bounds);
@@ -84,6 +98,32 @@ pub fn all_hits(
                 leaf: *i,
                 kind: h.kind,
             }));
+        }
+        Node::Clipped { inner, clips, bounds } => {
+            let start = out.len();
+            // Every bound object must be hit somewhere ahead or contain the origin.
+            for b in bounds {
+                all_hits(scene, b, ray, box_ray, RayKind::Probe, out, prim_scratch);
+                let hit = out[start..].iter().any(|h| h.t >= BOUND_MIN_DEPTH);
+                out.truncate(start);
+                if !hit && !inside(scene, b, ray.origin) {
+                    return;
+                }
+            }
+            all_hits(scene, inner, ray, box_ray, kind, out, prim_scratch);
+            if clips.is_empty() {
+                return;
+            }
+            let mut w = start;
+            for r in start..out.len() {
+                let h = out[r];
+                let p = ray.at(h.t);
+                if clips.iter().all(|c| inside(scene, c, p)) {
+                    out[w] = h;
+                    w += 1;
+                }
+            }
+            out.truncate(w);
         }
         Node::Csg { op, children, bounds } => {
             for (i, child) in children.iter().enumerate() {
@@ -169,6 +209,12 @@ pub fn closest_hit(
     let shadow = kind == RayKind::Shadow;
     let Scratch { hits, prims, stack } = scratch;
     let mut test = |item: u32, limit: f64| -> f64 {
+        let it = &scene.items[item as usize];
+        if let Some((lo, hi)) = it.crop {
+            if !crosses_box(&box_ray, lo, hi, limit) {
+                return limit;
+            }
+        }
         let mut limit = limit;
         let mut consider = |h: Hit| {
             let earlier = best.is_none_or(|(_, b)| item < b);
@@ -181,7 +227,7 @@ pub fn closest_hit(
             }
             false
         };
-        match &scene.items[item as usize].node {
+        match &it.node {
             // A plain primitive: its hits are considered directly.
             Node::Leaf(i) => {
                 let l = &scene.leaves[*i as usize];

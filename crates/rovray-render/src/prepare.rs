@@ -51,6 +51,15 @@ pub enum Node {
         /// ray misses and inside tests of points far from them.
         bounds: Vec<Option<Aabb>>,
     },
+    /// An object with `clipped_by` or `bounded_by`.
+    Clipped {
+        /// The object itself.
+        inner: Box<Node>,
+        /// Hits and inside points must be inside every clip object.
+        clips: Vec<Node>,
+        /// Rays must hit (or start inside) every bound object.
+        bounds: Vec<Node>,
+    },
 }
 
 /// A unit of the acceleration structure: a top-level object, or one child
@@ -60,6 +69,13 @@ pub struct Item {
     pub node: Node,
     /// World bounds (None: unbounded).
     pub bounds: Option<Aabb>,
+    /// A box rays must cross to reach the object: what remains of a
+    /// `bounded_by` POV-Ray removed as unnecessary (its box crops the
+    /// object, as POV-Ray's bounding box test does).
+    pub crop: Option<Aabb>,
+    /// The crop only applies when POV-Ray uses its bounding hierarchy
+    /// (spheres, boxes, planes and polys skip their own box test).
+    crop_needs_bvh: bool,
     /// Its object's interior (rays starting inside it begin there).
     pub interior: usize,
 }
@@ -112,6 +128,33 @@ impl Builder {
 
     /// The tree of an object and its world bounds.
     fn node(&mut self, o: &Object) -> Option<(Node, Option<Aabb>)> {
+        let (inner, bounds) = self.shape_node(o)?;
+        if o.clip.is_empty() && o.bound.is_empty() {
+            return Some((inner, bounds));
+        }
+        let mut part =
+            |list: &[Object]| -> (Vec<Node>, Vec<Option<Aabb>>) { list.iter().filter_map(|c| self.node(c)).unzip() };
+        let (clips, clip_boxes) = part(&o.clip);
+        let (bound_nodes, _) = part(&o.bound);
+        // Visible points lie inside every clip object.
+        let bounds = clip_boxes.iter().flatten().fold(bounds, |acc, b| {
+            Some(match acc {
+                None => *b,
+                Some(a) => (a.0.max(b.0), a.1.min(b.1)),
+            })
+        });
+        Some((
+            Node::Clipped {
+                inner: Box::new(inner),
+                clips,
+                bounds: bound_nodes,
+            },
+            bounds,
+        ))
+    }
+
+    /// The tree of an object's shape (without clips and bounds).
+    fn shape_node(&mut self, o: &Object) -> Option<(Node, Option<Aabb>)> {
         if !matches!(o.shape, Shape::Light(_)) {
             self.mark_hollow(o);
         }
@@ -161,7 +204,8 @@ impl Builder {
     /// items of their own, recursively.
     fn items(&mut self, o: &Object, items: &mut Vec<Item>) {
         if let Shape::Csg(csg) = &o.shape {
-            if csg.op == CsgOp::Union {
+            // Unions are split into their children unless clipped or bounded.
+            if csg.op == CsgOp::Union && o.clip.is_empty() && o.bound.is_empty() {
                 self.mark_hollow(o);
                 for c in &csg.children {
                     self.items(c, items);
@@ -170,9 +214,51 @@ impl Builder {
             }
         }
         let interior = self.interior(&o.interior);
-        if let Some((node, bounds)) = self.node(o) {
-            items.push(Item { node, bounds, interior });
+        if bound_removable(o) {
+            // POV-Ray's Remove_Bounds: the bound goes, its box stays.
+            let crop = self.bound_box(&o.bound);
+            let mut plain = o.clone();
+            plain.bound.clear();
+            if let Some((node, bounds)) = self.node(&plain) {
+                let crop = match (crop, bounds) {
+                    (Some(c), Some(b)) if volume(c) < volume(b) => Some(single_precision(c)),
+                    (Some(c), None) => Some(single_precision(c)),
+                    _ => None,
+                };
+                items.push(Item {
+                    node,
+                    bounds,
+                    crop,
+                    crop_needs_bvh: skips_own_box_test(o),
+                    interior,
+                });
+            }
+            return;
         }
+        if let Some((node, bounds)) = self.node(o) {
+            items.push(Item {
+                node,
+                bounds,
+                crop: None,
+                crop_needs_bvh: false,
+                interior,
+            });
+        }
+    }
+
+    /// The intersection of the boxes of the non-inverted objects (None if
+    /// none of them is bounded).
+    fn bound_box(&mut self, objects: &[Object]) -> Option<Aabb> {
+        let mut acc: Option<Aabb> = None;
+        for o in objects {
+            if let Some((_, Some(b))) = self.node(o) {
+                acc = Some(match acc {
+                    None => b,
+                    Some(a) => (a.0.max(b.0), a.1.min(b.1)),
+                });
+            }
+        }
+        acc
     }
 
     /// Sets the hollow flag of an object's interior (parents first, then
@@ -182,6 +268,36 @@ impl Builder {
         self.hollow.resize(self.interiors.len(), false);
         self.hollow[id] = o.flags.hollow.unwrap_or(false);
     }
+}
+
+/// Objects POV-Ray's bounding hierarchy needs before it is built.
+const BOUNDING_THRESHOLD: usize = 3;
+
+/// Whether POV-Ray's Remove_Bounds drops this top-level object's
+/// `bounded_by`: not for CSG, polynomials and quadrics (which keep theirs).
+fn bound_removable(o: &Object) -> bool {
+    !o.bound.is_empty() && !matches!(o.shape, Shape::Csg(_) | Shape::Poly { .. } | Shape::Quadric { .. })
+}
+
+/// Shapes whose own intersection skips the bounding box test.
+fn skips_own_box_test(o: &Object) -> bool {
+    matches!(
+        o.shape,
+        Shape::Sphere { .. } | Shape::Box { .. } | Shape::Plane { .. } | Shape::Poly { .. }
+    )
+}
+
+/// A box as POV-Ray stores it: corner and size in single precision.
+fn single_precision(b: Aabb) -> Aabb {
+    let lo = b.0.as_vec3().as_dvec3();
+    let size = (b.1 - b.0).as_vec3().as_dvec3();
+    (lo, lo + size)
+}
+
+/// Volume of a box (negative when it is empty).
+fn volume(b: Aabb) -> f64 {
+    let d = b.1 - b.0;
+    d.x * d.y * d.z
 }
 
 /// Bounds of a CSG node from its children's (None when unbounded).
@@ -216,6 +332,15 @@ impl PreparedScene {
         let mut items = Vec::new();
         for o in scene.objects.iter().filter(|o| !matches!(o.shape, Shape::Light(_))) {
             b.items(o, &mut items);
+        }
+        // POV-Ray builds its bounding hierarchy from 3 objects on (light
+        // sources count); without it some shapes skip their box test.
+        if items.len() + scene.lights.len() < BOUNDING_THRESHOLD {
+            for it in &mut items {
+                if it.crop_needs_bvh {
+                    it.crop = None;
+                }
+            }
         }
         let projections = scene
             .lights

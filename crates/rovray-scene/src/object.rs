@@ -160,6 +160,12 @@ pub struct Object {
     pub interior: Option<Arc<Interior>>,
     /// Flags.
     pub flags: ObjectFlags,
+    /// `clipped_by`: only surface points inside every one of these count,
+    /// and only points inside all of them are inside the object.
+    pub clip: Vec<Object>,
+    /// `bounded_by`: a ray must hit (or start inside) every one of these
+    /// for the object to be tested at all.
+    pub bound: Vec<Object>,
     /// Where the object was written.
     pub span: Span,
 }
@@ -174,6 +180,8 @@ impl Object {
             interior_texture: None,
             interior: None,
             flags: ObjectFlags::default(),
+            clip: Vec::new(),
+            bound: Vec::new(),
             span,
         }
     }
@@ -181,6 +189,9 @@ impl Object {
     /// Applies a transformation statement to the object and to every texture
     /// already attached to it.
     pub fn apply(&mut self, op: TransformOp, t: &Transform) {
+        for o in self.bound.iter_mut().chain(self.clip.iter_mut()) {
+            o.apply(op, t);
+        }
         self.apply_geometry(op, t);
         self.transform_textures(t);
     }

@@ -371,7 +371,10 @@ impl<'a> Font<'a> {
             return Err(BAD_FONT.into());
         }
         if g < n {
-            Ok((self.bytes.u16(self.hmtx + 4 * g)?, self.bytes.i16(self.hmtx + 4 * g + 2)?))
+            Ok((
+                self.bytes.u16(self.hmtx + 4 * g)?,
+                self.bytes.i16(self.hmtx + 4 * g + 2)?,
+            ))
         } else {
             Ok((
                 self.bytes.u16(self.hmtx + 4 * (n - 1))?,
@@ -425,7 +428,13 @@ impl<'a> Font<'a> {
 
     /// The glyph of a character, from the cache (by code, then by index)
     /// or built.
-    fn glyph_for(&self, code: u32, thickness: f64, charset: Charset, cache: &mut Vec<Cached>) -> Result<Cached, String> {
+    fn glyph_for(
+        &self,
+        code: u32,
+        thickness: f64,
+        charset: Charset,
+        cache: &mut Vec<Cached>,
+    ) -> Result<Cached, String> {
         if let Some(c) = cache.iter().find(|c| c.code == code) {
             return Ok(c.clone());
         }
@@ -668,11 +677,7 @@ fn walk_contour(points: &[(DVec2, bool)], out: &mut Vec<GlyphSegment>) {
                     (p + q) * 0.5
                 }
             };
-            out.push(GlyphSegment::Quad {
-                start,
-                control: p,
-                end,
-            });
+            out.push(GlyphSegment::Quad { start, control: p, end });
             start = end;
         }
     }
@@ -691,7 +696,12 @@ mod tests {
         let p = |x: f64, y: f64, on: bool| (DVec2::new(x, y), on);
         let mut out = Vec::new();
         walk_contour(
-            &[p(0.0, 0.0, true), p(1.0, 0.0, false), p(1.0, 1.0, false), p(0.0, 1.0, true)],
+            &[
+                p(0.0, 0.0, true),
+                p(1.0, 0.0, false),
+                p(1.0, 1.0, false),
+                p(0.0, 1.0, true),
+            ],
             &mut out,
         );
         assert_eq!(

@@ -26,7 +26,13 @@ enum Edge {
     /// From `s` to `e`; `d = e − s`.
     Line { s: DVec2, e: DVec2, d: DVec2 },
     /// `B(u) = a u² + b u + s`, control point `c`, end `e`.
-    Quad { s: DVec2, c: DVec2, e: DVec2, a: DVec2, b: DVec2 },
+    Quad {
+        s: DVec2,
+        c: DVec2,
+        e: DVec2,
+        a: DVec2,
+        b: DVec2,
+    },
 }
 
 /// A glyph ready for intersection.

@@ -493,7 +493,7 @@ impl Parser {
                     self.expect_open(k.as_str())?;
                     self.skip_balanced()?;
                 }
-                BoundedBy | ClippedBy => return self.unsupported_value(t, k.as_str()),
+                BoundedBy | ClippedBy => self.bound_clip(k, t, obj)?,
                 Sturm => {
                     let on = self.optional_bool()?;
                     match &mut obj.shape {
@@ -513,6 +513,70 @@ impl Parser {
         }
     }
 
+    /// `bounded_by { objects [transforms] }` or `clipped_by { … }` (keyword
+    /// read), including the linked forms `bounded_by { clipped_by }` and
+    /// `clipped_by { bounded_by }`. Each block adds to the object's list.
+    fn bound_clip(&mut self, k: Keyword, t: Tok, obj: &mut Object) -> PResult<()> {
+        let bounds = k == Keyword::BoundedBy;
+        self.expect_open(k.as_str())?;
+        let other = if bounds { Keyword::ClippedBy } else { Keyword::BoundedBy };
+        if self.accept_kw(other)?.is_some() {
+            let target = if bounds { &obj.bound } else { &obj.clip };
+            if !target.is_empty() {
+                let msg = if bounds {
+                    "Cannot link clips with previous bounds."
+                } else {
+                    "Cannot link bounds with previous clips."
+                };
+                return self.err(t.span, msg);
+            }
+            if bounds {
+                obj.bound = obj.clip.clone();
+            } else {
+                obj.clip = obj.bound.clone();
+            }
+            self.expect(Punct::RBrace)?;
+            return Ok(());
+        }
+        let mut objects = Vec::new();
+        loop {
+            let p = self.peek()?;
+            match p.keyword() {
+                Some(kw) if is_object_keyword(kw) => {
+                    let o = self.parse_object()?;
+                    if o.texture.is_some() || matches!(o.shape, Shape::Light(_)) || has_texture(&o) {
+                        return self.err(p.span, "Illegal texture or patch in clip, bound or object pattern.");
+                    }
+                    objects.push(o);
+                }
+                _ => break,
+            }
+        }
+        if objects.is_empty() {
+            let p = self.peek()?;
+            return self.expected("'object'", p);
+        }
+        loop {
+            let n = self.next()?;
+            match n.keyword() {
+                Some(kw) if is_transform_keyword(kw) => {
+                    let (op, tr) = self.parse_transform_statement(n)?;
+                    for o in &mut objects {
+                        o.apply(op, &tr);
+                    }
+                }
+                _ if n.is(Punct::RBrace) => break,
+                _ => return self.no_matching(k.as_str(), n),
+            }
+        }
+        if bounds {
+            obj.bound.extend(objects);
+        } else {
+            obj.clip.extend(objects);
+        }
+        Ok(())
+    }
+
     /// Skips tokens up to the `}` closing a block whose `{` was read.
     pub(super) fn skip_balanced(&mut self) -> PResult<()> {
         self.while_skipping(|p| {
@@ -529,4 +593,14 @@ impl Parser {
             Ok(())
         })
     }
+}
+
+/// Whether an object or any part of it carries a texture (not allowed in
+/// clip and bound objects).
+fn has_texture(o: &Object) -> bool {
+    o.texture.is_some()
+        || match &o.shape {
+            Shape::Csg(c) => c.children.iter().any(has_texture),
+            _ => false,
+        }
 }

@@ -56,11 +56,20 @@ impl Parser {
             .into_iter()
             .map(|(glyph, translation)| {
                 let mut o = Object::new(Shape::Glyph { glyph }, kw.span);
-                o.apply(TransformOp::Translate(translation), &Transform::translation(translation));
+                o.apply(
+                    TransformOp::Translate(translation),
+                    &Transform::translation(translation),
+                );
                 o
             })
             .collect();
-        let mut obj = Object::new(Shape::Csg(Csg { op: CsgOp::Union, children }), kw.span);
+        let mut obj = Object::new(
+            Shape::Csg(Csg {
+                op: CsgOp::Union,
+                children,
+            }),
+            kw.span,
+        );
         let tiny = DVec3::splat(TEXT_ROTATION);
         obj.apply(TransformOp::Rotate(tiny), &Transform::rotation(tiny));
         self.finish_object(obj, kw, "text")
@@ -99,13 +108,17 @@ impl Parser {
                 else {
                     return self.err(
                         span,
-                        format!("The built-in font {file} is not installed (looked in {}).", BUILT_IN_FONT_DIRS.join(", ")),
+                        format!(
+                            "The built-in font {file} is not installed (looked in {}).",
+                            BUILT_IN_FONT_DIRS.join(", ")
+                        ),
                     );
                 };
                 (path, file.to_string())
             }
         };
-        std::fs::read(&path).map_err(|e| self.diag(Diagnostic::error(span, format!("Cannot open font file {shown}: {e}"))))
+        std::fs::read(&path)
+            .map_err(|e| self.diag(Diagnostic::error(span, format!("Cannot open font file {shown}: {e}"))))
     }
 
     /// Locates a font file as POV-Ray does: in the working folder, then in

@@ -105,7 +105,13 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
                 .single_origin()
                 .then(|| tracer.containing_interiors(scene.camera.location));
             let mut sample = |x: f64, y: f64| {
-                let ray = cam.ray(x, y);
+                // Where the projection sends no ray the sample is transparent black.
+                let Some(ray) = cam.ray(x, y) else {
+                    return TraceColour {
+                        rgb: Rgb::BLACK,
+                        t: 1.0,
+                    };
+                };
                 let stack = origin_stack.unwrap_or_else(|| tracer.containing_interiors(ray.origin));
                 tracer.trace_camera_ray(&ray, &stack)
             };

@@ -10,6 +10,19 @@ pub enum Projection {
     Perspective,
     /// `orthographic`.
     Orthographic,
+    /// `fisheye`: a circular image covering `angle` degrees.
+    Fisheye,
+    /// `ultra_wide_angle`: angles proportional to image position.
+    UltraWideAngle,
+    /// `omnimax`: the fisheye of OMNIMAX theatres.
+    Omnimax,
+    /// `panoramic`: a cylindrical panorama of 180 degrees.
+    Panoramic,
+    /// `cylinder 1..4`: vertical or horizontal cylinder, from a point or
+    /// from a line.
+    Cylinder(u8),
+    /// `spherical`: longitude and latitude over the image.
+    Spherical,
 }
 
 /// The final camera.
@@ -25,6 +38,11 @@ pub struct Camera {
     pub up: DVec3,
     /// Horizontal extent of the image plane.
     pub right: DVec3,
+    /// Field of view in degrees of the angle-based projections (default 90);
+    /// for `spherical` the horizontal angle.
+    pub angle: f64,
+    /// `spherical`: the vertical angle in degrees.
+    pub v_angle: f64,
 }
 
 impl Default for Camera {
@@ -36,6 +54,8 @@ impl Default for Camera {
             direction: DVec3::Z,
             up: DVec3::Y,
             right: DVec3::new(1.33, 0.0, 0.0),
+            angle: 90.0,
+            v_angle: 180.0,
         }
     }
 }

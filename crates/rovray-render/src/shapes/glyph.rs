@@ -261,7 +261,8 @@ impl GlyphShape {
                         if u >= 1.0 - EPSILON && ((y < e.y && y < c.y) || (y > e.y && y > c.y)) {
                             continue;
                         }
-                        if a.x * (u * u) + b.x * u + s.x > x {
+                        // Horner's form here, unlike the wall test.
+                        if (a.x * u + b.x) * u + s.x > x {
                             crossings += 1;
                         }
                     }

@@ -21,6 +21,7 @@ struct CameraSpec {
     sky: DVec3,
     look_at: Option<DVec3>,
     angle: Option<f64>,
+    v_angle: Option<f64>,
     up_given: bool,
     right_given: bool,
     transform: Option<Transform>,
@@ -38,6 +39,7 @@ impl Default for CameraSpec {
             sky: DVec3::Y,
             look_at: None,
             angle: None,
+            v_angle: None,
             up_given: false,
             right_given: false,
             transform: None,
@@ -82,7 +84,19 @@ impl Parser {
             match k {
                 Perspective => s.projection = Projection::Perspective,
                 Orthographic => s.projection = Projection::Orthographic,
-                Fisheye | UltraWideAngle | Omnimax | Panoramic | Spherical | Cylinder | MeshCamera => {
+                Fisheye => s.projection = Projection::Fisheye,
+                UltraWideAngle => s.projection = Projection::UltraWideAngle,
+                Omnimax => s.projection = Projection::Omnimax,
+                Panoramic => s.projection = Projection::Panoramic,
+                Spherical => s.projection = Projection::Spherical,
+                Cylinder => {
+                    let n = self.parse_float()? as i64;
+                    if !(1..=4).contains(&n) {
+                        return self.err(t.span, "Invalid cylinder camera type, valid are types 1 to 4.");
+                    }
+                    s.projection = Projection::Cylinder(n as u8);
+                }
+                MeshCamera => {
                     return Err(self.diag(Diagnostic::unsupported(t.span, &format!("the {} camera", k.as_str()))))
                 }
                 Location => s.location = self.parse_vector()?,
@@ -103,6 +117,16 @@ impl Parser {
                         return self.err(t.span, "Negative viewing angle.");
                     }
                     s.angle = Some(a);
+                    if s.projection == Projection::Spherical {
+                        // `angle H [,] [V]`: V defaults to half of H.
+                        self.opt_comma()?;
+                        let next = self.peek()?;
+                        s.v_angle = Some(if self.starts_expression(next) {
+                            self.parse_float()?
+                        } else {
+                            a / 2.0
+                        });
+                    }
                 }
                 Aperture => {
                     let a = self.parse_float()?;
@@ -137,14 +161,19 @@ impl Parser {
     }
 
     fn resolve_camera(&mut self, s: CameraSpec, kw: Tok) -> PResult<Camera> {
+        let defaults = Camera::default();
+        let spherical = s.projection == Projection::Spherical;
         let mut cam = Camera {
             projection: s.projection,
             location: s.location,
             direction: s.direction,
             up: s.up,
             right: s.right,
+            angle: s.angle.unwrap_or(if spherical { 360.0 } else { defaults.angle }),
+            v_angle: s.v_angle.unwrap_or(defaults.v_angle),
         };
-        if let Some(a) = s.angle {
+        let planar = matches!(s.projection, Projection::Perspective | Projection::Orthographic);
+        if let Some(a) = s.angle.filter(|_| planar) {
             if a >= 180.0 {
                 return self.err(kw.span, "Viewing angle has to be smaller than 180 degrees.");
             }

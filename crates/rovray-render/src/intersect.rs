@@ -17,7 +17,7 @@ pub struct Hit {
     /// Index of the leaf hit.
     pub leaf: u32,
     /// Which part of the primitive was hit (for its normal).
-    pub kind: u8,
+    pub kind: u32,
 }
 
 impl Hit {

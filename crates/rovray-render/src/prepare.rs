@@ -176,7 +176,11 @@ impl Builder {
             shape => {
                 let (prim, transform) = Primitive::from_shape(shape, o.transform.as_ref())?;
                 let texture = o.texture.clone().unwrap_or_default();
-                let opaque = !texture.may_be_transparent();
+                let mesh_transparent = match shape {
+                    Shape::Mesh(m) => m.textures.iter().any(|t| t.may_be_transparent()),
+                    _ => false,
+                };
+                let opaque = !texture.may_be_transparent() && !mesh_transparent;
                 let interior = self.interior(&o.interior);
                 self.materials.push(Material {
                     texture,

@@ -8,6 +8,7 @@ mod atmosphere;
 mod camera;
 mod colour;
 mod light;
+mod mesh;
 mod object;
 mod pattern;
 mod scene;
@@ -22,6 +23,9 @@ pub use atmosphere::{Fog, FogKind, Rainbow, SkySphere};
 pub use camera::{Camera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
 pub use light::{AreaLight, LightKind, LightSource};
+pub use mesh::{
+    dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
+};
 pub use object::{Csg, CsgOp, Object, ObjectFlags, Shape, TransformOp};
 pub use pattern::{BlendMap, Crackle, Pattern, PatternKind, Turbulence, Warp, Wave};
 pub use scene::Scene;

@@ -1,6 +1,6 @@
 //! Objects: shapes, CSG trees, their transformations, textures and flags.
 
-use crate::{Interior, LightSource, Span, Texture, Transform};
+use crate::{Interior, LightSource, MeshData, Span, Texture, Transform};
 use glam::DVec3;
 use std::sync::Arc;
 
@@ -108,6 +108,26 @@ pub enum Shape {
         /// Solve with Sturm sequences.
         sturm: bool,
     },
+    /// `triangle { p1, p2, p3 }` (transformations are absorbed).
+    Triangle {
+        /// Corners.
+        points: [DVec3; 3],
+    },
+    /// `smooth_triangle { p1, n1, p2, n2, p3, n3 }` (transformations absorbed).
+    SmoothTriangle {
+        /// Corners.
+        points: [DVec3; 3],
+        /// Normals at the corners.
+        normals: [DVec3; 3],
+    },
+    /// `mesh` or `mesh2` (transformations are stored).
+    Mesh(Arc<MeshData>),
+    /// `polygon`: closed loops in the plane z = 0 of the object's own space
+    /// (its transformation holds the frame the points were written in).
+    Polygon {
+        /// The 2-D points of all loops, each loop closed by repeating its first point.
+        points: Vec<[f64; 2]>,
+    },
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.
@@ -197,6 +217,13 @@ impl Object {
     }
 
     fn transform_textures(&mut self, t: &Transform) {
+        if let Shape::Mesh(data) = &mut self.shape {
+            if !data.textures.is_empty() {
+                for tex in &mut Arc::make_mut(data).textures {
+                    Arc::make_mut(tex).transform(t);
+                }
+            }
+        }
         if let Some(tex) = &mut self.texture {
             Arc::make_mut(tex).transform(t);
         }
@@ -249,6 +276,31 @@ impl Object {
                 }
             }
             Shape::Light(light) => light.transform(op, t),
+            Shape::Triangle { points } => {
+                for p in points.iter_mut() {
+                    *p = match op {
+                        TransformOp::Translate(v) => *p + v,
+                        TransformOp::Scale(v) => *p * v,
+                        _ => t.point(*p),
+                    };
+                }
+            }
+            Shape::SmoothTriangle { points, normals } => {
+                for (p, n) in points.iter_mut().zip(normals.iter_mut()) {
+                    match op {
+                        TransformOp::Translate(v) => *p += v,
+                        TransformOp::Scale(v) => {
+                            *p *= v;
+                            let m = *n / v;
+                            *n = m * (1.0 / m.length());
+                        }
+                        _ => {
+                            *p = t.point(*p);
+                            *n = t.normal(*n);
+                        }
+                    }
+                }
+            }
             Shape::Quadric { coeffs } => *coeffs = transform_quadric(coeffs, t),
             _ => self.compose(t),
         }

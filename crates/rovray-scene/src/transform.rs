@@ -154,6 +154,21 @@ impl Transform {
         scale.then(&rotation).then(&Transform::translation(origin))
     }
 
+    /// The frame of a plane figure (polygons): world → local maps `p` to
+    /// `((p − o)·u, (p − o)·v, (p − o)·w)` for orthonormal `u`, `v`, `w`.
+    pub fn from_frame(o: DVec3, u: DVec3, v: DVec3, w: DVec3) -> Self {
+        let inverse = DMat4::from_cols(
+            DVec4::new(u.x, v.x, w.x, 0.0),
+            DVec4::new(u.y, v.y, w.y, 0.0),
+            DVec4::new(u.z, v.z, w.z, 0.0),
+            DVec4::new(-o.dot(u), -o.dot(v), -o.dot(w), 1.0),
+        );
+        Transform {
+            matrix: inverse.inverse(),
+            inverse,
+        }
+    }
+
     /// Maps a point local → world.
     pub fn point(&self, p: DVec3) -> DVec3 {
         self.matrix.transform_point3(p)

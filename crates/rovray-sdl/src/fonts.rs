@@ -311,8 +311,8 @@ impl<'a> Font<'a> {
                 match self.bytes.u16(at)? {
                     0 => {
                         // No range check: codes above 255 read on past the
-                        // table (taken as 0 beyond the end of the file).
-                        return Ok(self.bytes.u8(at + 6 + code as usize).unwrap_or(0) as u16);
+                        // table (an error only past the end of the file).
+                        return Ok(self.bytes.u8(at + 6 + code as usize)? as u16);
                     }
                     4 => {
                         let g = self.format4(at, code)?;

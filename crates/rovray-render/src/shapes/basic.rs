@@ -76,7 +76,7 @@ pub fn sphere_normal(p: DVec3, centre: DVec3, radius: f64, transform: Option<&Tr
 }
 
 /// A box side's local normal from its hit kind.
-pub fn box_side_normal(kind: u8) -> DVec3 {
+pub fn box_side_normal(kind: u32) -> DVec3 {
     match kind {
         0 => -DVec3::X,
         1 => DVec3::X,
@@ -179,12 +179,12 @@ pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, 
     if tmin > tol {
         out.push(PrimHit {
             t: tmin,
-            kind: smin as u8,
+            kind: smin as u32,
         });
     }
     out.push(PrimHit {
         t: tmax,
-        kind: smax as u8,
+        kind: smax as u32,
     });
 }
 

@@ -7,9 +7,9 @@ use glam::DVec3;
 use rovray_scene::Transform;
 
 const CONE_TOLERANCE: f64 = 1e-9;
-const SIDE: u8 = 3;
-const CAP: u8 = 2;
-const BASE: u8 = 1;
+const SIDE: u32 = 3;
+const CAP: u32 = 2;
+const BASE: u32 = 1;
 
 /// A cylinder or cone.
 #[derive(Clone, Debug)]
@@ -72,7 +72,7 @@ impl Cone {
     /// Pushes the hits of a world ray.
     pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
         let (p, d, len) = local_unit_ray(ray, transform);
-        let mut push = |t: f64, kind: u8| out.push(PrimHit { t: t / len, kind });
+        let mut push = |t: f64, kind: u32| out.push(PrimHit { t: t / len, kind });
         if self.cylinder {
             let a = d.x * d.x + d.y * d.y;
             if a > EPSILON {
@@ -132,7 +132,7 @@ impl Cone {
     }
 
     /// Outward normal at world point `p`.
-    pub fn normal(&self, p: DVec3, kind: u8, transform: Option<&Transform>) -> DVec3 {
+    pub fn normal(&self, p: DVec3, kind: u32, transform: Option<&Transform>) -> DVec3 {
         let q = transform.map_or(p, |t| t.inverse_point(p));
         let n = match kind {
             SIDE if self.cylinder => DVec3::new(q.x, q.y, 0.0),

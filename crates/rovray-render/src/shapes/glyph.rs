@@ -13,12 +13,26 @@ const TTF_TOLERANCE: f64 = 1e-6;
 /// The quadratic solver's "leading coefficient is zero" limit.
 const COEFF_LIMIT: f64 = 1e-20;
 /// Hit on the front cap, z = 0.
-const FRONT: u8 = 0;
+const FRONT: u32 = 0;
 /// Hit on the back cap, z = thickness.
-const BACK: u8 = 1;
-/// Wall hits are `WALL + edge index % WALL_SLOTS`.
-const WALL: u8 = 2;
-const WALL_SLOTS: usize = 254;
+const BACK: u32 = 1;
+/// Wall hits are `WALL + edge index` (modulo what `PrimHit::kind` holds).
+const WALL: u32 = 2;
+
+/// A hit with a kind tag, whatever the width of `PrimHit::kind`.
+fn hit(t: f64, kind: usize) -> PrimHit {
+    PrimHit { t, kind: kind as _ }
+}
+
+/// How many edges the wall tags tell apart: all of them unless
+/// `PrimHit::kind` is a single byte, where edge indices repeat every 254.
+fn wall_slots() -> usize {
+    match std::mem::size_of_val(&hit(0.0, 0).kind) {
+        1 => 254,
+        2 => 65534,
+        _ => u32::MAX as usize - 2,
+    }
+}
 
 /// One outline edge with the coefficients the tests use.
 #[derive(Clone, Debug)]
@@ -120,23 +134,21 @@ impl GlyphShape {
         if d.z.abs() >= EPSILON {
             let t0 = -p.z / d.z;
             if t0 > TTF_TOLERANCE && self.inside_2d(p.x + t0 * d.x, p.y + t0 * d.y) {
-                out.push(PrimHit { t: t0, kind: FRONT });
+                out.push(hit(t0, FRONT as usize));
             }
             let t1 = t0 + h / d.z;
             if t1 > TTF_TOLERANCE && self.inside_2d(p.x + t1 * d.x, p.y + t1 * d.y) {
-                out.push(PrimHit { t: t1, kind: BACK });
+                out.push(hit(t1, BACK as usize));
             }
         }
         if d.x.abs() >= EPSILON || d.y.abs() >= EPSILON {
             let use_x = d.x.abs() >= EPSILON;
             let (la, lb, lc) = (d.y, -d.x, p.y * d.x - p.x * d.y);
+            let slots = wall_slots();
             let mut accept = |t: f64, i: usize| {
                 let z = p.z + t * d.z;
                 if (0.0..=h).contains(&z) && t > TTF_TOLERANCE {
-                    out.push(PrimHit {
-                        t,
-                        kind: WALL + (i % WALL_SLOTS) as u8,
-                    });
+                    out.push(hit(t, WALL as usize + i % slots));
                 }
             };
             for (i, edge) in self.edges.iter().enumerate() {
@@ -179,8 +191,8 @@ impl GlyphShape {
 
     /// The unit normal at world point `p` of a hit of `kind` (not oriented:
     /// the tracer turns it toward the viewer).
-    pub fn normal(&self, p: DVec3, kind: u8, transform: Option<&Transform>) -> DVec3 {
-        let n = match kind {
+    pub fn normal(&self, p: DVec3, kind: impl Into<u32>, transform: Option<&Transform>) -> DVec3 {
+        let n = match kind.into() {
             FRONT => DVec3::new(0.0, 0.0, -1.0),
             BACK => DVec3::new(0.0, 0.0, 1.0),
             k => {
@@ -194,11 +206,12 @@ impl GlyphShape {
         }
     }
 
-    /// The wall normal of edge `slot` (modulo the slots) nearest to `q`:
-    /// `(δy, −δx)` for a line, the derivative turned by −90° for a curve.
+    /// The wall normal of edge `slot` (of the edges sharing that tag, the
+    /// one nearest to `q`): `(δy, −δx)` for a line, the derivative turned
+    /// by −90° for a curve (its parameter found again from `q`).
     fn wall_normal(&self, q: DVec2, slot: usize) -> DVec3 {
         let mut best: Option<(f64, DVec3)> = None;
-        for edge in self.edges.iter().skip(slot).step_by(WALL_SLOTS) {
+        for edge in self.edges.iter().skip(slot).step_by(wall_slots()) {
             let (dist, n) = match edge {
                 Edge::Line { s, d, .. } => {
                     let len2 = d.length_squared();
@@ -352,6 +365,11 @@ mod tests {
         })
     }
 
+    /// A hit's kind, whatever the width of `PrimHit::kind`.
+    fn tag(kind: impl Into<u32>) -> u32 {
+        kind.into()
+    }
+
     fn hits(g: &GlyphShape, o: DVec3, d: DVec3, tr: Option<&Transform>) -> Vec<PrimHit> {
         let mut out = Vec::new();
         g.intersect(&Ray::new(o, d), tr, &mut out);
@@ -362,7 +380,7 @@ mod tests {
     fn head_on_hits_both_caps() {
         let g = square(1.0);
         let h = hits(&g, DVec3::new(0.5, 0.5, -5.0), DVec3::Z, None);
-        let mut ts: Vec<(f64, u8)> = h.iter().map(|h| (h.t, h.kind)).collect();
+        let mut ts: Vec<(f64, u32)> = h.iter().map(|h| (h.t, tag(h.kind))).collect();
         ts.sort_by(|a, b| a.0.total_cmp(&b.0));
         assert_eq!(ts, vec![(5.0, FRONT), (6.0, BACK)]);
         let n = g.normal(DVec3::new(0.5, 0.5, 0.0), FRONT, None);

@@ -9,6 +9,7 @@ mod disc;
 mod poly;
 mod quadric;
 mod torus;
+mod triangle;
 
 use crate::ray::Ray;
 use glam::DVec3;
@@ -29,7 +30,7 @@ pub struct PrimHit {
     /// Distance along the world ray.
     pub t: f64,
     /// Which part was hit (box side, cone cap …), for the normal.
-    pub kind: u8,
+    pub kind: u32,
 }
 
 /// A primitive's geometry in its own space.
@@ -66,6 +67,12 @@ pub enum Primitive {
     Quadric(quadric::Quadric),
     /// Polynomial surface.
     Poly(poly::Poly),
+    /// Flat or smooth triangle in world space.
+    Triangle(triangle::Triangle),
+    /// Triangle mesh.
+    Mesh(triangle::Mesh),
+    /// Polygon in its plane.
+    Polygon(triangle::Polygon),
 }
 
 impl Primitive {
@@ -137,6 +144,13 @@ impl Primitive {
                 Primitive::Poly(poly::Poly::new(*order as usize, coeffs.clone(), *sturm)),
                 user,
             ),
+            Shape::Triangle { points } => (Primitive::Triangle(triangle::Triangle::new(*points, None)), None),
+            Shape::SmoothTriangle { points, normals } => (
+                Primitive::Triangle(triangle::Triangle::new(*points, Some(*normals))),
+                None,
+            ),
+            Shape::Mesh(data) => (Primitive::Mesh(triangle::Mesh::new(data.clone())), user),
+            Shape::Polygon { points } => (Primitive::Polygon(triangle::Polygon::new(points.clone())), user),
             Shape::Csg(_) | Shape::Light(_) => return None,
         })
     }
@@ -152,11 +166,14 @@ impl Primitive {
             Primitive::Torus(t) => t.intersect(ray, transform, out),
             Primitive::Quadric(q) => q.intersect(ray, out),
             Primitive::Poly(p) => p.intersect(ray, transform, out),
+            Primitive::Triangle(t) => t.intersect(ray, out),
+            Primitive::Mesh(m) => m.intersect(ray, transform, out),
+            Primitive::Polygon(p) => p.intersect(ray, transform, out),
         }
     }
 
     /// Outward unit normal at world point `p` of a hit of `kind`.
-    pub fn normal(&self, p: DVec3, kind: u8, transform: Option<&Transform>) -> DVec3 {
+    pub fn normal(&self, p: DVec3, kind: u32, transform: Option<&Transform>) -> DVec3 {
         match self {
             Primitive::Sphere { centre, radius } => basic::sphere_normal(p, *centre, *radius, transform),
             Primitive::Box { .. } => world_normal(basic::box_side_normal(kind), transform),
@@ -166,13 +183,19 @@ impl Primitive {
             Primitive::Torus(t) => t.normal(p, transform),
             Primitive::Quadric(q) => q.normal(p),
             Primitive::Poly(pl) => pl.normal(p, transform),
+            Primitive::Triangle(t) => t.normal(p),
+            Primitive::Mesh(m) => m.normal(p, kind, transform),
+            Primitive::Polygon(_) => world_normal(DVec3::Z, transform),
         }
     }
 
     /// Whether a world point is inside (before `inverse`).
     pub fn inside(&self, p: DVec3, transform: Option<&Transform>) -> bool {
-        if let Primitive::Quadric(q) = self {
-            return q.inside(p);
+        match self {
+            Primitive::Quadric(q) => return q.inside(p),
+            Primitive::Mesh(m) => return m.inside(p, transform),
+            Primitive::Triangle(_) | Primitive::Polygon(_) => return false,
+            _ => {}
         }
         let p = match transform {
             Some(t) => t.inverse_point(p),
@@ -186,7 +209,9 @@ impl Primitive {
             Primitive::Disc(_) => p.z < 0.0,
             Primitive::Torus(t) => t.inside_local(p),
             Primitive::Poly(pl) => pl.inside_local(p),
-            Primitive::Quadric(_) => unreachable!("handled above"),
+            Primitive::Quadric(_) | Primitive::Mesh(_) | Primitive::Triangle(_) | Primitive::Polygon(_) => {
+                unreachable!("handled above")
+            }
         }
     }
 
@@ -198,6 +223,9 @@ impl Primitive {
             Primitive::Cone(c) => c.local_bounds(),
             Primitive::Disc(d) => d.local_bounds(),
             Primitive::Torus(t) => t.local_bounds(),
+            Primitive::Triangle(t) => return Some(t.bounds()),
+            Primitive::Mesh(m) => m.local_bounds(),
+            Primitive::Polygon(p) => p.local_bounds(),
             Primitive::Plane { .. } | Primitive::Quadric(_) | Primitive::Poly(_) => return None,
         };
         Some(match transform {

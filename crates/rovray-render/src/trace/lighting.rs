@@ -454,7 +454,14 @@ impl Tracer<'_> {
             } else {
                 0.0
             };
-            colour *= texture_filter(prepared, &mat.texture, q, cos, interior.caustics);
+            let leaf = &prepared.leaves[hit.leaf as usize];
+            colour *= match super::mesh_triangle_textures(leaf, &hit, q, false) {
+                Some(super::MeshTextures::One(t)) => texture_filter(prepared, t, q, cos, interior.caustics),
+                Some(super::MeshTextures::Three(list)) => list.iter().fold(Rgb::BLACK, |acc, (t, w)| {
+                    acc + texture_filter(prepared, t, q, cos, interior.caustics) * *w
+                }),
+                None => texture_filter(prepared, &mat.texture, q, cos, interior.caustics),
+            };
             if fogged && !colour.is_near_zero(1e-10) && inside.is_hollow(&prepared.interior_hollow) {
                 colour *= self.fog_transmittance(&ray, hit.t);
             }

@@ -54,6 +54,38 @@ impl RayStats {
     }
 }
 
+/// The textures a mesh triangle brings itself.
+enum MeshTextures<'a> {
+    /// `texture { T }` on the triangle.
+    One(&'a Texture),
+    /// `texture_list { A, B, C }`, with the weights at the hit.
+    Three([(&'a Texture, f32); 3]),
+}
+
+/// A mesh triangle's own textures at a hit (not when the interior texture
+/// is shown).
+fn mesh_triangle_textures<'a>(
+    leaf: &'a crate::prepare::Leaf,
+    hit: &Hit,
+    p: DVec3,
+    interior_shown: bool,
+) -> Option<MeshTextures<'a>> {
+    let crate::shapes::Primitive::Mesh(m) = &leaf.prim else {
+        return None;
+    };
+    if interior_shown || m.data().textures.is_empty() {
+        return None;
+    }
+    let data = m.data();
+    let tri = &data.triangles[hit.kind as usize];
+    if tri.three_textures {
+        let w = m.texture_weights(hit.kind, p, leaf.transform.as_deref());
+        let t = |k: usize| -> &'a Texture { &data.textures[tri.textures[k] as usize] };
+        return Some(MeshTextures::Three([(t(0), w[0]), (t(1), w[1]), (t(2), w[2])]));
+    }
+    (tri.textures[0] >= 0).then(|| MeshTextures::One(&data.textures[tri.textures[0] as usize]))
+}
+
 /// What shading a hit needs besides its texture.
 struct SurfacePoint<'r> {
     ray: &'r Ray,
@@ -263,7 +295,19 @@ impl<'a> Tracer<'a> {
             stack,
         };
         let mut warps = Vec::new();
-        let c = self.texture_colour(texture, p, &mut warps, &at);
+        let c = match mesh_triangle_textures(leaf, hit, p, from_inside && mat.interior_texture.is_some()) {
+            Some(MeshTextures::One(t)) => self.texture_colour(t, p, &mut warps, &at),
+            Some(MeshTextures::Three(list)) => {
+                let mut sum = TraceColour::default();
+                for (t, w) in list {
+                    let c = self.texture_colour(t, p, &mut warps, &at);
+                    sum.rgb += c.rgb * w;
+                    sum.t += c.t * w;
+                }
+                sum
+            }
+            None => self.texture_colour(texture, p, &mut warps, &at),
+        };
         self.depth -= 1;
         c
     }

@@ -16,6 +16,7 @@ mod expr;
 mod fileio;
 mod functions;
 mod light;
+mod mesh;
 mod objects;
 mod pattern;
 mod scene;

@@ -103,6 +103,11 @@ impl Parser {
             }
             Polynomial => self.parse_polynomial(t),
             LightSource => self.parse_light_source(t),
+            Triangle => self.parse_triangle(t),
+            SmoothTriangle => self.parse_smooth_triangle(t),
+            Mesh => self.parse_mesh(t),
+            Mesh2 => self.parse_mesh2(t),
+            Polygon => self.parse_polygon(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
         }

@@ -138,3 +138,82 @@ impl Parser {
         None
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::{parse_text, IoPolicy, ParseOptions};
+    use rovray_scene::glam::DVec3;
+    use rovray_scene::{CsgOp, Object, Shape};
+
+    const FONTS: &str = "/usr/share/povray-3.7/include";
+
+    fn parse(src: &str, policy: IoPolicy) -> Result<Vec<Object>, String> {
+        let options = ParseOptions {
+            library_paths: vec![FONTS.into()],
+            io_policy: policy,
+            ..ParseOptions::default()
+        };
+        let out = parse_text(src, "test.pov", options);
+        out.result.map(|s| s.objects).map_err(|d| d.message)
+    }
+
+    fn glyphs(o: &Object) -> &[Object] {
+        match &o.shape {
+            Shape::Csg(c) if c.op == CsgOp::Union => &c.children,
+            other => panic!("not a union: {other:?}"),
+        }
+    }
+
+    #[test]
+    fn one_glyph_per_character_placed_and_turned() {
+        if !std::path::Path::new(FONTS).join("timrom.ttf").exists() {
+            return;
+        }
+        let objects = parse(
+            "#version 3.7; text { ttf \"timrom\" \"AV\", 1, 0 translate x }",
+            IoPolicy::Unrestricted,
+        )
+        .unwrap();
+        let children = glyphs(&objects[0]);
+        assert_eq!(children.len(), 2);
+        assert!(children.iter().all(|c| matches!(c.shape, Shape::Glyph { .. })));
+        // V sits at 0.557 (pen 0.744, kerning −0.187), turned by 0.001° about
+        // x, y and z, then moved by the user's translate.
+        let t = children[1].transform.unwrap();
+        let origin = t.point(DVec3::ZERO);
+        assert!((origin - DVec3::new(1.557, 0.0, 0.0)).length() < 1e-4);
+        assert!(origin.y != 0.0 && origin.z != 0.0);
+    }
+
+    #[test]
+    fn fonts_are_found_and_may_be_read() {
+        if !std::path::Path::new(FONTS).join("timrom.ttf").exists() {
+            return;
+        }
+        // The shipped fonts are links into /usr/share/fonts/truetype/povray.
+        let objects = parse(
+            "#version 3.7; text { ttf \"timrom.ttf\" \"A\" 1 0 }",
+            IoPolicy::Restricted,
+        )
+        .unwrap();
+        assert_eq!(glyphs(&objects[0]).len(), 1);
+        let objects = parse(
+            "#version 3.7; text { internal 2 \"ab\", 0.5, <0.1, 0, 0> }",
+            IoPolicy::Restricted,
+        )
+        .unwrap();
+        assert_eq!(glyphs(&objects[0]).len(), 2);
+    }
+
+    #[test]
+    fn errors() {
+        let e = parse("#version 3.7; text { sphere \"A\" 1 0 }", IoPolicy::Unrestricted).unwrap_err();
+        assert!(e.starts_with("Expected 'ttf or internal'"), "{e}");
+        let e = parse(
+            "#version 3.7; text { ttf \"no such font\" \"A\" 1 0 }",
+            IoPolicy::Unrestricted,
+        )
+        .unwrap_err();
+        assert!(e.starts_with("Cannot open font file"), "{e}");
+    }
+}

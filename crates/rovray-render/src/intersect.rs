@@ -18,13 +18,15 @@ pub struct Hit {
     pub leaf: u32,
     /// Which part of the primitive was hit (for its normal).
     pub kind: u32,
+    /// Where on that part (spline parameter).
+    pub param: f64,
 }
 
 impl Hit {
     /// The leaf's outward unit normal at the hit (before `inverse`).
     pub fn normal(&self, scene: &PreparedScene, p: DVec3) -> DVec3 {
         let l = &scene.leaves[self.leaf as usize];
-        l.prim.normal(p, self.kind, l.transform.as_deref())
+        l.prim.normal(p, self.kind, self.param, l.transform.as_deref())
     }
 }
 
@@ -97,6 +99,7 @@ pub fn all_hits(
                 t: h.t,
                 leaf: *i,
                 kind: h.kind,
+                param: h.param,
             }));
         }
         Node::Clipped { inner, clips, bounds } => {
@@ -241,6 +244,7 @@ pub fn closest_hit(
                         t: p.t,
                         leaf: *i,
                         kind: p.kind,
+                        param: p.param,
                     }) {
                         return -1.0;
                     }

@@ -108,6 +108,8 @@ struct Builder {
     interiors: Vec<Interior>,
     interior_ids: HashMap<*const Interior, usize>,
     hollow: Vec<bool>,
+    /// Nesting inside CSG objects while building nodes.
+    csg_depth: usize,
 }
 
 impl Builder {
@@ -160,8 +162,10 @@ impl Builder {
         }
         match &o.shape {
             Shape::Csg(csg) => {
+                self.csg_depth += 1;
                 let (children, bounds): (Vec<Node>, Vec<Option<Aabb>>) =
                     csg.children.iter().filter_map(|c| self.node(c)).unzip();
+                self.csg_depth -= 1;
                 let total = csg_bounds(csg.op, &bounds);
                 Some((
                     Node::Csg {
@@ -174,7 +178,10 @@ impl Builder {
             }
             Shape::Light(_) => None,
             shape => {
-                let (prim, transform) = Primitive::from_shape(shape, o.transform.as_ref())?;
+                let (mut prim, transform) = Primitive::from_shape(shape, o.transform.as_ref())?;
+                if self.csg_depth > 0 {
+                    prim.set_in_csg();
+                }
                 let texture = o.texture.clone().unwrap_or_default();
                 let mesh_transparent = match shape {
                     Shape::Mesh(m) => m.textures.iter().any(|t| t.may_be_transparent()),
@@ -332,6 +339,7 @@ impl PreparedScene {
             interiors: Vec::new(),
             interior_ids: HashMap::new(),
             hollow: Vec::new(),
+            csg_depth: 0,
         };
         let mut items = Vec::new();
         for o in scene.objects.iter().filter(|o| !matches!(o.shape, Shape::Light(_))) {

@@ -26,7 +26,7 @@ pub use light::{AreaLight, LightKind, LightSource};
 pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
 };
-pub use object::{Csg, CsgOp, Object, ObjectFlags, Shape, TransformOp};
+pub use object::{Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
 pub use pattern::{BlendMap, Crackle, Pattern, PatternKind, Turbulence, Warp, Wave};
 pub use scene::Scene;
 pub use services::RenderServices;

@@ -128,10 +128,65 @@ pub enum Shape {
         /// The 2-D points of all loops, each loop closed by repeating its first point.
         points: Vec<[f64; 2]>,
     },
+    /// `superellipsoid { <e, n> }` (transformations are stored).
+    Superellipsoid {
+        /// East-west exponent.
+        e: f64,
+        /// North-south exponent.
+        n: f64,
+    },
+    /// `lathe`: a 2-D spline `<r, h>` rotated about the y axis.
+    Lathe {
+        /// Spline type.
+        spline: SplineKind,
+        /// Control points.
+        points: Vec<[f64; 2]>,
+        /// Solve with Sturm sequences.
+        sturm: bool,
+    },
+    /// `sor`: a surface of revolution through points `<r, h>`.
+    Sor {
+        /// Control points.
+        points: Vec<[f64; 2]>,
+        /// Without caps.
+        open: bool,
+        /// Solve with Sturm sequences.
+        sturm: bool,
+    },
+    /// `prism`: a 2-D spline `<x, z>` swept along y between two heights.
+    Prism {
+        /// Spline type.
+        spline: SplineKind,
+        /// `conic_sweep`: the cross-section scales with the height.
+        conic: bool,
+        /// Lower height.
+        h1: f64,
+        /// Upper height.
+        h2: f64,
+        /// Control points (closed loops; empty when POV-Ray ignores the prism).
+        points: Vec<[f64; 2]>,
+        /// Without caps.
+        open: bool,
+        /// Solve with Sturm sequences.
+        sturm: bool,
+    },
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.
     Light(Box<LightSource>),
+}
+
+/// How the points of a lathe or prism are joined.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SplineKind {
+    /// Straight segments.
+    Linear,
+    /// Quadratic segments (the first point only sets a tangent).
+    Quadratic,
+    /// Catmull-Rom segments.
+    Cubic,
+    /// Bezier segments of four points each.
+    Bezier,
 }
 
 /// Yes/no object modifiers.

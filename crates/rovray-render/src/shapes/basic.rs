@@ -62,7 +62,7 @@ pub fn sphere_hits(ray: &Ray, transform: Option<&Transform>, centre: DVec3, radi
     for local_t in [tca - h, tca + h] {
         let t = local_t / len;
         if t > DEPTH_TOLERANCE && t < MAX_DISTANCE {
-            out.push(PrimHit { t, kind: 0 });
+            out.push(PrimHit { t, kind: 0, param: 0.0 });
         }
     }
 }
@@ -96,7 +96,7 @@ pub fn plane_hits(ray: &Ray, transform: Option<&Transform>, normal: DVec3, dista
     }
     let t = -(normal.dot(o) - distance) / nd;
     if (DEPTH_TOLERANCE..=MAX_DISTANCE).contains(&t) {
-        out.push(PrimHit { t, kind: 0 });
+        out.push(PrimHit { t, kind: 0, param: 0.0 });
     }
 }
 
@@ -180,11 +180,13 @@ pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, 
         out.push(PrimHit {
             t: tmin,
             kind: smin as u32,
+            param: 0.0,
         });
     }
     out.push(PrimHit {
         t: tmax,
         kind: smax as u32,
+        param: 0.0,
     });
 }
 
@@ -235,8 +237,8 @@ mod tests {
         assert_eq!(hits(&b, r, None), vec![4.0, 6.0]);
         let mut out = Vec::new();
         b.intersect(&r, None, &mut out);
-        assert_eq!(b.normal(r.at(4.0), out[0].kind, None), -DVec3::Z);
-        assert_eq!(b.normal(r.at(6.0), out[1].kind, None), DVec3::Z);
+        assert_eq!(b.normal(r.at(4.0), out[0].kind, 0.0, None), -DVec3::Z);
+        assert_eq!(b.normal(r.at(6.0), out[1].kind, 0.0, None), DVec3::Z);
         assert!(b.inside(DVec3::new(1.0, 0.0, 0.0), None), "box boundary is inside");
     }
 

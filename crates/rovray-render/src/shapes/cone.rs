@@ -72,7 +72,13 @@ impl Cone {
     /// Pushes the hits of a world ray.
     pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
         let (p, d, len) = local_unit_ray(ray, transform);
-        let mut push = |t: f64, kind: u32| out.push(PrimHit { t: t / len, kind });
+        let mut push = |t: f64, kind: u32| {
+            out.push(PrimHit {
+                t: t / len,
+                kind,
+                param: 0.0,
+            })
+        };
         if self.cylinder {
             let a = d.x * d.x + d.y * d.y;
             if a > EPSILON {

@@ -54,7 +54,11 @@ impl Disc {
         }
         let depth = t / len;
         if depth > DEPTH_TOLERANCE && depth < MAX_DISTANCE {
-            out.push(PrimHit { t: depth, kind: 0 });
+            out.push(PrimHit {
+                t: depth,
+                kind: 0,
+                param: 0.0,
+            });
         }
     }
 

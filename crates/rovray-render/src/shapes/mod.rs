@@ -4,10 +4,16 @@
 //! the hit that is shaded.
 
 mod basic;
+mod bcyl;
 mod cone;
 mod disc;
+mod lathe;
 mod poly;
+mod prism;
 mod quadric;
+mod sor;
+mod spline;
+mod superellipsoid;
 mod torus;
 mod triangle;
 
@@ -29,8 +35,10 @@ pub const EPSILON: f64 = 1e-10;
 pub struct PrimHit {
     /// Distance along the world ray.
     pub t: f64,
-    /// Which part was hit (box side, cone cap …), for the normal.
+    /// Which part was hit (box side, cone cap, mesh triangle …), for the normal.
     pub kind: u32,
+    /// Where on that part (the spline parameter of lathes and prisms).
+    pub param: f64,
 }
 
 /// A primitive's geometry in its own space.
@@ -73,6 +81,14 @@ pub enum Primitive {
     Mesh(triangle::Mesh),
     /// Polygon in its plane.
     Polygon(triangle::Polygon),
+    /// Superellipsoid.
+    Superellipsoid(superellipsoid::Superellipsoid),
+    /// Lathe.
+    Lathe(lathe::Lathe),
+    /// Surface of revolution.
+    Sor(sor::Sor),
+    /// Prism.
+    Prism(prism::Prism),
 }
 
 impl Primitive {
@@ -151,6 +167,26 @@ impl Primitive {
             ),
             Shape::Mesh(data) => (Primitive::Mesh(triangle::Mesh::new(data.clone())), user),
             Shape::Polygon { points } => (Primitive::Polygon(triangle::Polygon::new(points.clone())), user),
+            Shape::Superellipsoid { e, n } => (
+                Primitive::Superellipsoid(superellipsoid::Superellipsoid::new(*e, *n)),
+                user,
+            ),
+            Shape::Lathe { spline, points, sturm } => {
+                (Primitive::Lathe(lathe::Lathe::new(*spline, points, *sturm)), user)
+            }
+            Shape::Sor { points, open, sturm } => (Primitive::Sor(sor::Sor::new(points, *open, *sturm)), user),
+            Shape::Prism {
+                spline,
+                conic,
+                h1,
+                h2,
+                points,
+                open,
+                sturm,
+            } => (
+                Primitive::Prism(prism::Prism::new(*spline, *conic, *h1, *h2, points, *open, *sturm)),
+                user,
+            ),
             Shape::Csg(_) | Shape::Light(_) => return None,
         })
     }
@@ -169,11 +205,15 @@ impl Primitive {
             Primitive::Triangle(t) => t.intersect(ray, out),
             Primitive::Mesh(m) => m.intersect(ray, transform, out),
             Primitive::Polygon(p) => p.intersect(ray, transform, out),
+            Primitive::Superellipsoid(s) => s.intersect(ray, transform, s.in_csg, out),
+            Primitive::Lathe(l) => l.intersect(ray, transform, out),
+            Primitive::Sor(s) => s.intersect(ray, transform, out),
+            Primitive::Prism(p) => p.intersect(ray, transform, out),
         }
     }
 
     /// Outward unit normal at world point `p` of a hit of `kind`.
-    pub fn normal(&self, p: DVec3, kind: u32, transform: Option<&Transform>) -> DVec3 {
+    pub fn normal(&self, p: DVec3, kind: u32, param: f64, transform: Option<&Transform>) -> DVec3 {
         match self {
             Primitive::Sphere { centre, radius } => basic::sphere_normal(p, *centre, *radius, transform),
             Primitive::Box { .. } => world_normal(basic::box_side_normal(kind), transform),
@@ -186,6 +226,10 @@ impl Primitive {
             Primitive::Triangle(t) => t.normal(p),
             Primitive::Mesh(m) => m.normal(p, kind, transform),
             Primitive::Polygon(_) => world_normal(DVec3::Z, transform),
+            Primitive::Superellipsoid(s) => s.normal(p, transform),
+            Primitive::Lathe(l) => l.normal(p, kind, param, transform),
+            Primitive::Sor(s) => s.normal(p, kind, transform),
+            Primitive::Prism(pr) => pr.normal(p, kind, param, transform),
         }
     }
 
@@ -209,9 +253,24 @@ impl Primitive {
             Primitive::Disc(_) => p.z < 0.0,
             Primitive::Torus(t) => t.inside_local(p),
             Primitive::Poly(pl) => pl.inside_local(p),
+            Primitive::Superellipsoid(s) => s.inside_local(p),
+            Primitive::Lathe(l) => l.inside_local(p),
+            Primitive::Sor(s) => s.inside_local(p),
+            Primitive::Prism(pr) => pr.inside_local(p),
             Primitive::Quadric(_) | Primitive::Mesh(_) | Primitive::Triangle(_) | Primitive::Polygon(_) => {
                 unreachable!("handled above")
             }
+        }
+    }
+
+    /// Marks the primitive as a CSG child: shapes that stop at their first
+    /// hit when alone must then report all of them.
+    pub fn set_in_csg(&mut self) {
+        match self {
+            Primitive::Superellipsoid(s) => s.in_csg = true,
+            Primitive::Lathe(l) => l.in_csg = true,
+            Primitive::Sor(s) => s.in_csg = true,
+            _ => {}
         }
     }
 
@@ -226,6 +285,10 @@ impl Primitive {
             Primitive::Triangle(t) => return Some(t.bounds()),
             Primitive::Mesh(m) => m.local_bounds(),
             Primitive::Polygon(p) => p.local_bounds(),
+            Primitive::Superellipsoid(s) => s.local_bounds(),
+            Primitive::Lathe(l) => l.local_bounds(),
+            Primitive::Sor(s) => s.local_bounds(),
+            Primitive::Prism(p) => p.local_bounds(),
             Primitive::Plane { .. } | Primitive::Quadric(_) | Primitive::Poly(_) => return None,
         };
         Some(match transform {

@@ -68,7 +68,11 @@ impl Poly {
         };
         for (i, &t) in roots.iter().enumerate() {
             if t > DEPTH_TOLERANCE && !roots[..i].contains(&t) {
-                out.push(PrimHit { t: t / len, kind: 0 });
+                out.push(PrimHit {
+                    t: t / len,
+                    kind: 0,
+                    param: 0.0,
+                });
             }
         }
     }

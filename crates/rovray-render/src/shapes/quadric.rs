@@ -26,7 +26,7 @@ impl Quadric {
             + a0;
         let mut keep = |t: f64| {
             if t > DEPTH_TOLERANCE && t < MAX_DISTANCE {
-                out.push(PrimHit { t, kind: 0 });
+                out.push(PrimHit { t, kind: 0, param: 0.0 });
             }
         };
         if a != 0.0 {

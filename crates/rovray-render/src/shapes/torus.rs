@@ -100,7 +100,11 @@ impl Torus {
         for &root in roots.iter().rev() {
             let depth = (root + closer) / len;
             if depth > DEPTH_TOLERANCE && depth < MAX_DISTANCE {
-                out.push(PrimHit { t: depth, kind: 0 });
+                out.push(PrimHit {
+                    t: depth,
+                    kind: 0,
+                    param: 0.0,
+                });
             }
         }
     }

@@ -132,7 +132,7 @@ impl Triangle {
         let r = o[v] + t * d[v];
         let p = self.p.map(|q| [q[u], q[v]]);
         if inside_edges(p, s, r) {
-            out.push(PrimHit { t, kind: 0 });
+            out.push(PrimHit { t, kind: 0, param: 0.0 });
         }
     }
 
@@ -231,7 +231,11 @@ impl Mesh {
         let mut stack = Vec::new();
         self.bvh.traverse(&box_ray, f64::INFINITY, &mut stack, |i, limit| {
             if let Some(t) = self.triangle_hit(i, p, d) {
-                out.push(PrimHit { t: t / len, kind: i });
+                out.push(PrimHit {
+                    t: t / len,
+                    kind: i,
+                    param: 0.0,
+                });
             }
             limit
         });
@@ -379,7 +383,11 @@ impl Polygon {
         let x = p.x + t * d.x;
         let y = p.y + t * d.y;
         if self.contains(x, y) {
-            out.push(PrimHit { t: t / len, kind: 0 });
+            out.push(PrimHit {
+                t: t / len,
+                kind: 0,
+                param: 0.0,
+            });
         }
     }
 

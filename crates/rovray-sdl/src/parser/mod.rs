@@ -22,6 +22,7 @@ mod pattern;
 mod scene;
 mod settings;
 mod stream;
+mod sweeps;
 mod texture;
 mod transform;
 

@@ -108,6 +108,10 @@ impl Parser {
             Mesh => self.parse_mesh(t),
             Mesh2 => self.parse_mesh2(t),
             Polygon => self.parse_polygon(t),
+            Superellipsoid => self.parse_superellipsoid(t),
+            Lathe => self.parse_lathe(t),
+            Sor => self.parse_sor(t),
+            Prism => self.parse_prism(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
         }
@@ -502,12 +506,19 @@ impl Parser {
                 Sturm => {
                     let on = self.optional_bool()?;
                     match &mut obj.shape {
-                        Shape::Torus { sturm, .. } | Shape::Poly { sturm, .. } => *sturm = on,
+                        Shape::Torus { sturm, .. }
+                        | Shape::Poly { sturm, .. }
+                        | Shape::Lathe { sturm, .. }
+                        | Shape::Sor { sturm, .. }
+                        | Shape::Prism { sturm, .. } => *sturm = on,
                         _ => return self.err(t.span, "Keyword 'sturm' cannot be used with this object."),
                     }
                 }
                 Open => match &mut obj.shape {
-                    Shape::Cylinder { open, .. } | Shape::Cone { open, .. } => *open = true,
+                    Shape::Cylinder { open, .. }
+                    | Shape::Cone { open, .. }
+                    | Shape::Sor { open, .. }
+                    | Shape::Prism { open, .. } => *open = true,
                     _ => return self.no_matching(block, t),
                 },
                 UvMapping | CutawayTextures => {

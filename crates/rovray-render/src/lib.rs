@@ -5,6 +5,7 @@
 mod aa;
 mod bvh;
 mod camera;
+mod function;
 mod interior;
 mod intersect;
 mod jitter;

@@ -124,6 +124,18 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
     let gen = ctx.generator(pattern);
     match &pattern.kind {
         PatternKind::Plain | PatternKind::Average => 0.0,
+        PatternKind::Function(f) => {
+            let v = crate::function::call(f, &[p.x, p.y, p.z], ctx)[0];
+            if v > 1.0 {
+                v % 1.0
+            } else {
+                v
+            }
+        }
+        PatternKind::PigmentPattern(pigment) => {
+            let c = crate::pigment::evaluate(ctx, pigment, p);
+            (0.297 * c.r as f64 + 0.589 * c.g as f64 + 0.114 * c.b as f64) as f32 as f64
+        }
         PatternKind::Checker => {
             let k = (p.x + EPS).floor() + (p.y + EPS).floor() + (p.z + EPS).floor();
             if (k as i64).rem_euclid(2) == 1 {

@@ -8,7 +8,7 @@ use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
 use crate::trace::MIN_ISECT_DEPTH;
 use glam::DVec3;
-use rovray_scene::{Object, RenderServices, Scene, Turbulence};
+use rovray_scene::{Function, Object, RenderServices, Scene, Turbulence};
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -18,9 +18,20 @@ const CACHE_SIZE: usize = 16;
 const HUGE_EXTENT: f64 = 1e10;
 
 /// Parse-time services backed by the renderer's geometry and noise.
-#[derive(Default)]
 pub struct Services {
     cache: RefCell<Vec<(Rc<Object>, Rc<PreparedScene>)>>,
+    /// Pattern settings for functions called while parsing (POV-Ray's defaults).
+    patterns: crate::pattern::PatternContext,
+}
+
+impl Default for Services {
+    fn default() -> Self {
+        let s = rovray_scene::GlobalSettings::default();
+        Services {
+            cache: RefCell::new(Vec::new()),
+            patterns: crate::pattern::PatternContext::new(s.noise_generator, s.number_of_waves),
+        }
+    }
 }
 
 impl Services {
@@ -79,6 +90,14 @@ impl RenderServices for Services {
     fn inside(&self, object: &Rc<Object>, point: DVec3) -> bool {
         let p = self.prepared(object);
         p.items.iter().any(|item| inside(&p, &item.node, point))
+    }
+
+    fn internal_arity(&self, number: u32) -> Option<usize> {
+        crate::function::internal_arity(number)
+    }
+
+    fn call_function(&self, function: &Function, args: &[f64]) -> [f64; 5] {
+        crate::function::call(function, args, &self.patterns)
     }
 
     fn vturbulence(&self, lambda: f64, omega: f64, octaves: u32, point: DVec3) -> DVec3 {

@@ -7,6 +7,8 @@
 mod atmosphere;
 mod camera;
 mod colour;
+mod function;
+mod glyph;
 mod light;
 mod mesh;
 mod object;
@@ -22,11 +24,13 @@ mod version;
 pub use atmosphere::{Fog, FogKind, Rainbow, SkySphere};
 pub use camera::{Camera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
+pub use function::{Expr, Function, FunctionBody, Member, Op1, Op2};
+pub use glyph::{Glyph, GlyphSegment};
 pub use light::{AreaLight, LightKind, LightSource};
 pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
 };
-pub use object::{Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
+pub use object::{BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
 pub use pattern::{BlendMap, Crackle, Pattern, PatternKind, Turbulence, Warp, Wave};
 pub use scene::Scene;
 pub use services::RenderServices;

@@ -170,10 +170,55 @@ pub enum Shape {
         /// Solve with Sturm sequences.
         sturm: bool,
     },
+    /// `blob`: a density field of spheres and cylinders.
+    Blob {
+        /// The surface is where the density equals this.
+        threshold: f64,
+        /// Components in POV-Ray's order (reverse of the written order).
+        components: Vec<BlobComponent>,
+        /// Solve with Sturm sequences.
+        sturm: bool,
+    },
+    /// One glyph of a `text` object, extruded along z; the object's
+    /// transformation places it along the string.
+    Glyph {
+        /// Outline and depth (shared by the characters that use it).
+        glyph: Arc<crate::Glyph>,
+    },
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.
     Light(Box<LightSource>),
+}
+
+/// One component of a blob.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlobComponent {
+    /// Sphere or cylinder.
+    pub kind: BlobKind,
+    /// Radius of influence.
+    pub radius: f64,
+    /// Density at the centre (may be negative).
+    pub strength: f64,
+    /// The component's own placement (ellipsoids, cylinders).
+    pub transform: Option<Transform>,
+    /// The component's own texture.
+    pub texture: Option<Arc<Texture>>,
+}
+
+/// Blob component shapes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BlobKind {
+    /// A sphere around a centre (an ellipsoid when it has a transformation).
+    Sphere {
+        /// Centre.
+        centre: DVec3,
+    },
+    /// A cylinder with hemispherical ends, in its own frame from z = 0 to `length`.
+    Cylinder {
+        /// Length of the axis.
+        length: f64,
+    },
 }
 
 /// How the points of a lathe or prism are joined.
@@ -272,6 +317,13 @@ impl Object {
     }
 
     fn transform_textures(&mut self, t: &Transform) {
+        if let Shape::Blob { components, .. } = &mut self.shape {
+            for c in components.iter_mut() {
+                if let Some(tex) = &mut c.texture {
+                    Arc::make_mut(tex).transform(t);
+                }
+            }
+        }
         if let Shape::Mesh(data) = &mut self.shape {
             if !data.textures.is_empty() {
                 for tex in &mut Arc::make_mut(data).textures {

@@ -112,6 +112,10 @@ pub enum PatternKind {
     Waves,
     /// `quilted` with `control0`, `control1`.
     Quilted(f64, f64),
+    /// `function { … }`: the function's value at the point.
+    Function(std::sync::Arc<crate::Function>),
+    /// `pigment_pattern { … }`: the grey value of a pigment.
+    PigmentPattern(Box<crate::Pigment>),
     /// `spiral1 n`.
     Spiral1(i32),
     /// `spiral2 n`.

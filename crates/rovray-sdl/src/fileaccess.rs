@@ -7,7 +7,12 @@
 use std::path::{Component, Path, PathBuf};
 
 /// System folders POV-Ray's own files live in (readable).
-const SYSTEM_READ_DIRS: [&str; 3] = ["/usr/share/povray-3.7", "/etc/povray", "/usr/share/povray"];
+const SYSTEM_READ_DIRS: [&str; 4] = [
+    "/usr/share/povray-3.7",
+    "/etc/povray",
+    "/usr/share/povray",
+    "/usr/share/fonts/truetype/povray",
+];
 
 /// How strictly file access is checked.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]

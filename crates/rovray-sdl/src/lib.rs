@@ -9,6 +9,7 @@
 
 pub mod diagnostic;
 pub mod fileaccess;
+pub mod fonts;
 pub mod intern;
 pub mod keywords;
 pub mod lexer;

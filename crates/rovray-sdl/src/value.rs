@@ -151,6 +151,8 @@ pub enum Value {
     ColourMap(Rc<BlendMap<Rgbft>>),
     /// A sky sphere.
     SkySphere(Rc<rovray_scene::SkySphere>),
+    /// A function.
+    Function(std::sync::Arc<rovray_scene::Function>),
     /// An open data file (`#fopen`).
     File(crate::parser::FileHandle),
     /// A fog.
@@ -183,6 +185,7 @@ impl Value {
             Value::ColourMap(_) => "color_map",
             Value::SkySphere(_) => "sky_sphere",
             Value::File(_) => "file identifier",
+            Value::Function(_) => "function",
             Value::Fog(_) => "fog",
             Value::Rainbow(_) => "rainbow",
             Value::Array(_) => "array",

@@ -16,23 +16,9 @@ const COEFF_LIMIT: f64 = 1e-20;
 const FRONT: u32 = 0;
 /// Hit on the back cap, z = thickness.
 const BACK: u32 = 1;
-/// Wall hits are `WALL + edge index` (modulo what `PrimHit::kind` holds).
+/// Wall hits are `WALL + edge index`; a curve's hit keeps its parameter
+/// in `PrimHit::param`, so the normal is POV-Ray's exactly.
 const WALL: u32 = 2;
-
-/// A hit with a kind tag, whatever the width of `PrimHit::kind`.
-fn hit(t: f64, kind: usize) -> PrimHit {
-    PrimHit { t, kind: kind as _ }
-}
-
-/// How many edges the wall tags tell apart: all of them unless
-/// `PrimHit::kind` is a single byte, where edge indices repeat every 254.
-fn wall_slots() -> usize {
-    match std::mem::size_of_val(&hit(0.0, 0).kind) {
-        1 => 254,
-        2 => 65534,
-        _ => u32::MAX as usize - 2,
-    }
-}
 
 /// One outline edge with the coefficients the tests use.
 #[derive(Clone, Debug)]
@@ -134,21 +120,32 @@ impl GlyphShape {
         if d.z.abs() >= EPSILON {
             let t0 = -p.z / d.z;
             if t0 > TTF_TOLERANCE && self.inside_2d(p.x + t0 * d.x, p.y + t0 * d.y) {
-                out.push(hit(t0, FRONT as usize));
+                out.push(PrimHit {
+                    t: t0,
+                    kind: FRONT,
+                    param: 0.0,
+                });
             }
             let t1 = t0 + h / d.z;
             if t1 > TTF_TOLERANCE && self.inside_2d(p.x + t1 * d.x, p.y + t1 * d.y) {
-                out.push(hit(t1, BACK as usize));
+                out.push(PrimHit {
+                    t: t1,
+                    kind: BACK,
+                    param: 0.0,
+                });
             }
         }
         if d.x.abs() >= EPSILON || d.y.abs() >= EPSILON {
             let use_x = d.x.abs() >= EPSILON;
             let (la, lb, lc) = (d.y, -d.x, p.y * d.x - p.x * d.y);
-            let slots = wall_slots();
-            let mut accept = |t: f64, i: usize| {
+            let mut accept = |t: f64, i: usize, param: f64| {
                 let z = p.z + t * d.z;
                 if (0.0..=h).contains(&z) && t > TTF_TOLERANCE {
-                    out.push(hit(t, WALL as usize + i % slots));
+                    out.push(PrimHit {
+                        t,
+                        kind: WALL + i as u32,
+                        param,
+                    });
                 }
             };
             for (i, edge) in self.edges.iter().enumerate() {
@@ -167,7 +164,7 @@ impl GlyphShape {
                         } else {
                             (s.y + u * dl.y - p.y) / d.y
                         };
-                        accept(t, i);
+                        accept(t, i, 0.0);
                     }
                     Edge::Quad { s, a, b, .. } => {
                         let q2 = la * a.x + lb * a.y;
@@ -180,7 +177,7 @@ impl GlyphShape {
                             } else {
                                 (a.y * (u * u) + b.y * u + s.y - p.y) / d.y
                             };
-                            accept(t, i);
+                            accept(t, i, u);
                         }
                     }
                 }
@@ -189,51 +186,23 @@ impl GlyphShape {
         out[first..].reverse();
     }
 
-    /// The unit normal at world point `p` of a hit of `kind` (not oriented:
-    /// the tracer turns it toward the viewer).
-    pub fn normal(&self, p: DVec3, kind: impl Into<u32>, transform: Option<&Transform>) -> DVec3 {
-        let n = match kind.into() {
+    /// The unit normal of a hit of `kind` with curve parameter `param` (not
+    /// oriented: the tracer turns it toward the viewer): `(0, 0, ∓1)` on the
+    /// caps, `(δy, −δx, 0)` on a straight wall, the curve's derivative turned
+    /// by −90° on a curved one.
+    pub fn normal(&self, kind: u32, param: f64, transform: Option<&Transform>) -> DVec3 {
+        let n = match kind {
             FRONT => DVec3::new(0.0, 0.0, -1.0),
             BACK => DVec3::new(0.0, 0.0, 1.0),
-            k => {
-                let q = transform.map_or(p, |t| t.inverse_point(p));
-                self.wall_normal(DVec2::new(q.x, q.y), (k - WALL) as usize)
-            }
+            k => match &self.edges[(k - WALL) as usize] {
+                Edge::Line { d, .. } => DVec3::new(d.y, -d.x, 0.0),
+                Edge::Quad { a, b, .. } => DVec3::new(2.0 * a.y * param + b.y, -2.0 * a.x * param - b.x, 0.0),
+            },
         };
         match transform {
             Some(_) => world_normal(n, transform),
             None => super::normalize(n),
         }
-    }
-
-    /// The wall normal of edge `slot` (of the edges sharing that tag, the
-    /// one nearest to `q`): `(δy, −δx)` for a line, the derivative turned
-    /// by −90° for a curve (its parameter found again from `q`).
-    fn wall_normal(&self, q: DVec2, slot: usize) -> DVec3 {
-        let mut best: Option<(f64, DVec3)> = None;
-        for edge in self.edges.iter().skip(slot).step_by(wall_slots()) {
-            let (dist, n) = match edge {
-                Edge::Line { s, d, .. } => {
-                    let len2 = d.length_squared();
-                    let u = if len2 > 0.0 {
-                        ((q - *s).dot(*d) / len2).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    ((*s + *d * u - q).length_squared(), DVec3::new(d.y, -d.x, 0.0))
-                }
-                Edge::Quad { s, a, b, .. } => {
-                    let u = closest_parameter(*s, *a, *b, q);
-                    let at = *a * (u * u) + *b * u + *s;
-                    let n = DVec3::new(2.0 * a.y * u + b.y, -2.0 * a.x * u - b.x, 0.0);
-                    ((at - q).length_squared(), n)
-                }
-            };
-            if best.is_none_or(|(bd, _)| dist <= bd) {
-                best = Some((dist, n));
-            }
-        }
-        best.map_or(DVec3::Z, |(_, n)| n)
     }
 
     /// Inside test in local space: between the caps and inside the outline.
@@ -291,38 +260,6 @@ impl GlyphShape {
     }
 }
 
-/// The parameter in [0, 1] of the point of `a u² + b u + s` nearest to `q`
-/// (`q` lies on the curve up to rounding): the roots of x(u) = q.x and
-/// y(u) = q.y and both ends are candidates.
-fn closest_parameter(s: DVec2, a: DVec2, b: DVec2, q: DVec2) -> f64 {
-    let mut best = (f64::INFINITY, 0.0);
-    let mut consider = |u: f64| {
-        let u = u.clamp(0.0, 1.0);
-        let dist = (a * (u * u) + b * u + s - q).length_squared();
-        if dist < best.0 {
-            best = (dist, u);
-        }
-    };
-    consider(0.0);
-    consider(1.0);
-    for (qa, qb, qc) in [(a.x, b.x, s.x - q.x), (a.y, b.y, s.y - q.y)] {
-        if qa.abs() < 1e-300 {
-            if qb != 0.0 {
-                consider(-qc / qb);
-            }
-            continue;
-        }
-        let disc = (qb * qb - 4.0 * qa * qc).max(0.0);
-        // The stable form of the two roots.
-        let k = -0.5 * (qb + qb.signum() * disc.sqrt());
-        consider(k / qa);
-        if k != 0.0 {
-            consider(qc / k);
-        }
-    }
-    best.1
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -365,11 +302,6 @@ mod tests {
         })
     }
 
-    /// A hit's kind, whatever the width of `PrimHit::kind`.
-    fn tag(kind: impl Into<u32>) -> u32 {
-        kind.into()
-    }
-
     fn hits(g: &GlyphShape, o: DVec3, d: DVec3, tr: Option<&Transform>) -> Vec<PrimHit> {
         let mut out = Vec::new();
         g.intersect(&Ray::new(o, d), tr, &mut out);
@@ -380,10 +312,10 @@ mod tests {
     fn head_on_hits_both_caps() {
         let g = square(1.0);
         let h = hits(&g, DVec3::new(0.5, 0.5, -5.0), DVec3::Z, None);
-        let mut ts: Vec<(f64, u32)> = h.iter().map(|h| (h.t, tag(h.kind))).collect();
+        let mut ts: Vec<(f64, u32)> = h.iter().map(|h| (h.t, h.kind)).collect();
         ts.sort_by(|a, b| a.0.total_cmp(&b.0));
         assert_eq!(ts, vec![(5.0, FRONT), (6.0, BACK)]);
-        let n = g.normal(DVec3::new(0.5, 0.5, 0.0), FRONT, None);
+        let n = g.normal(FRONT, 0.0, None);
         assert_eq!(n, DVec3::new(0.0, 0.0, -1.0));
         // Outside the outline: nothing.
         assert!(hits(&g, DVec3::new(1.5, 0.5, -5.0), DVec3::Z, None).is_empty());
@@ -397,7 +329,7 @@ mod tests {
         ts.sort_by(f64::total_cmp);
         assert_eq!(ts, vec![5.0, 6.0]);
         for hit in &h {
-            let n = g.normal(DVec3::new(-5.0 + hit.t, 0.5, 0.5), hit.kind, None);
+            let n = g.normal(hit.kind, hit.param, None);
             assert!((n.x.abs() - 1.0).abs() < 1e-12 && n.y == 0.0 && n.z == 0.0);
         }
         // Above the thickness: the walls are missed.
@@ -419,7 +351,7 @@ mod tests {
         let tr = Transform::translation(DVec3::new(10.0, 0.0, 0.0));
         let h = hits(&g, DVec3::new(10.5, 0.5, -5.0), DVec3::Z, Some(&tr));
         assert_eq!(h.len(), 2);
-        let n = g.normal(DVec3::new(10.5, 0.5, 0.0), h[0].kind, Some(&tr));
+        let n = g.normal(h[0].kind, h[0].param, Some(&tr));
         assert!((n.z.abs() - 1.0).abs() < 1e-12);
     }
 
@@ -450,8 +382,8 @@ mod tests {
         let h = hits(&g, DVec3::new(0.0, 0.0, 0.25), d, None);
         assert_eq!(h.len(), 1);
         assert!((h[0].t - 0.75 * 2f64.sqrt()).abs() < 1e-12);
-        let p = DVec3::new(0.0, 0.0, 0.25) + d * h[0].t;
-        let n = g.normal(p, h[0].kind, None);
+        assert!((h[0].param - 0.5).abs() < 1e-12);
+        let n = g.normal(h[0].kind, h[0].param, None);
         assert!((n - DVec3::new(1.0, 1.0, 0.0).normalize()).length() < 1e-9);
     }
 

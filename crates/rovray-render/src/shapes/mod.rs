@@ -5,8 +5,10 @@
 
 mod basic;
 mod bcyl;
+mod blob;
 mod cone;
 mod disc;
+mod glyph;
 mod lathe;
 mod poly;
 mod prism;
@@ -89,6 +91,10 @@ pub enum Primitive {
     Sor(sor::Sor),
     /// Prism.
     Prism(prism::Prism),
+    /// Blob.
+    Blob(blob::Blob),
+    /// One extruded glyph of a `text` object.
+    Glyph(glyph::GlyphShape),
 }
 
 impl Primitive {
@@ -187,6 +193,12 @@ impl Primitive {
                 Primitive::Prism(prism::Prism::new(*spline, *conic, *h1, *h2, points, *open, *sturm)),
                 user,
             ),
+            Shape::Blob {
+                threshold,
+                components,
+                sturm,
+            } => (Primitive::Blob(blob::Blob::new(components, *threshold, *sturm)), user),
+            Shape::Glyph { glyph } => (Primitive::Glyph(glyph::GlyphShape::new(glyph)), user),
             Shape::Csg(_) | Shape::Light(_) => return None,
         })
     }
@@ -209,6 +221,8 @@ impl Primitive {
             Primitive::Lathe(l) => l.intersect(ray, transform, out),
             Primitive::Sor(s) => s.intersect(ray, transform, out),
             Primitive::Prism(p) => p.intersect(ray, transform, out),
+            Primitive::Blob(b) => b.intersect(ray, transform, out),
+            Primitive::Glyph(g) => g.intersect(ray, transform, out),
         }
     }
 
@@ -230,6 +244,8 @@ impl Primitive {
             Primitive::Lathe(l) => l.normal(p, kind, param, transform),
             Primitive::Sor(s) => s.normal(p, kind, transform),
             Primitive::Prism(pr) => pr.normal(p, kind, param, transform),
+            Primitive::Blob(b) => b.normal(p, transform),
+            Primitive::Glyph(g) => g.normal(kind, param, transform),
         }
     }
 
@@ -257,6 +273,8 @@ impl Primitive {
             Primitive::Lathe(l) => l.inside_local(p),
             Primitive::Sor(s) => s.inside_local(p),
             Primitive::Prism(pr) => pr.inside_local(p),
+            Primitive::Blob(b) => b.inside_local(p),
+            Primitive::Glyph(g) => g.inside_local(p),
             Primitive::Quadric(_) | Primitive::Mesh(_) | Primitive::Triangle(_) | Primitive::Polygon(_) => {
                 unreachable!("handled above")
             }
@@ -270,6 +288,7 @@ impl Primitive {
             Primitive::Superellipsoid(s) => s.in_csg = true,
             Primitive::Lathe(l) => l.in_csg = true,
             Primitive::Sor(s) => s.in_csg = true,
+            Primitive::Blob(b) => b.in_csg = true,
             _ => {}
         }
     }
@@ -289,6 +308,8 @@ impl Primitive {
             Primitive::Lathe(l) => l.local_bounds(),
             Primitive::Sor(s) => s.local_bounds(),
             Primitive::Prism(p) => p.local_bounds(),
+            Primitive::Blob(b) => b.local_bounds(),
+            Primitive::Glyph(g) => g.local_bounds(),
             Primitive::Plane { .. } | Primitive::Quadric(_) | Primitive::Poly(_) => return None,
         };
         Some(match transform {

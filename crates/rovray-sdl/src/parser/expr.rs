@@ -317,11 +317,37 @@ impl Parser {
             TokenKind::Punct(Punct::Lt) => self.with_directives_enabled(|p| p.parse_vector_literal(t)),
             TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
                 Some(Value::Num(n)) => Ok(n),
+                Some(Value::Function(f)) => self.function_call(&f, t),
                 _ => self.expected("'numeric expression'", t),
             },
             TokenKind::Keyword(k) => self.keyword_primary(k, t),
             _ => self.expected("'numeric expression'", t),
         }
+    }
+
+    /// `F(a, b, …)` in a scene expression: evaluated at once by the renderer.
+    fn function_call(&mut self, f: &std::sync::Arc<rovray_scene::Function>, t: Tok) -> PResult<Num> {
+        let Some(services) = self.options.services.clone() else {
+            return Err(self.diag(crate::diagnostic::Diagnostic::unsupported(
+                t.span,
+                "function calls without a renderer",
+            )));
+        };
+        self.expect(Punct::LParen)?;
+        let mut args = Vec::with_capacity(f.arity);
+        for i in 0..f.arity {
+            if i > 0 {
+                self.opt_comma()?;
+            }
+            args.push(self.parse_float()?);
+        }
+        self.expect(Punct::RParen)?;
+        let r = services.0.call_function(f, &args);
+        Ok(match f.result_size() {
+            1 => Num::float(r[0]),
+            3 => Num::vec3(r[0], r[1], r[2]),
+            _ => Num::vector(&r),
+        })
     }
 
     /// `< a, b, … >` with 2 to 5 components (commas optional).
@@ -442,6 +468,14 @@ impl Parser {
                 Some(Value::Str(_)) => {
                     self.unget(t);
                     Ok((Value::Str(self.parse_string()?.into()), false))
+                }
+                // `F(…)` is a call; `F` alone copies the function.
+                Some(Value::Function(f)) => {
+                    if self.with_directives_blocked(|p| p.peek())?.is(Punct::LParen) {
+                        self.unget(t);
+                        return self.numeric_rvalue();
+                    }
+                    Ok((Value::Function(f), false))
                 }
                 Some(v) => Ok((v, false)),
             },

@@ -14,6 +14,7 @@ mod colour;
 mod directives;
 mod expr;
 mod fileio;
+mod function;
 mod functions;
 mod light;
 mod mesh;
@@ -23,6 +24,7 @@ mod scene;
 mod settings;
 mod stream;
 mod sweeps;
+mod text;
 mod texture;
 mod transform;
 

@@ -103,6 +103,7 @@ impl Parser {
             }
             Polynomial => self.parse_polynomial(t),
             LightSource => self.parse_light_source(t),
+            Text => self.parse_text_object(t),
             Triangle => self.parse_triangle(t),
             SmoothTriangle => self.parse_smooth_triangle(t),
             Mesh => self.parse_mesh(t),
@@ -112,6 +113,7 @@ impl Parser {
             Lathe => self.parse_lathe(t),
             Sor => self.parse_sor(t),
             Prism => self.parse_prism(t),
+            Blob => self.parse_blob(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
         }
@@ -510,7 +512,8 @@ impl Parser {
                         | Shape::Poly { sturm, .. }
                         | Shape::Lathe { sturm, .. }
                         | Shape::Sor { sturm, .. }
-                        | Shape::Prism { sturm, .. } => *sturm = on,
+                        | Shape::Prism { sturm, .. }
+                        | Shape::Blob { sturm, .. } => *sturm = on,
                         _ => return self.err(t.span, "Keyword 'sturm' cannot be used with this object."),
                     }
                 }

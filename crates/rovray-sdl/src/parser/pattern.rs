@@ -136,6 +136,12 @@ impl Parser {
             Waves => PatternKind::Waves,
             Quilted => PatternKind::Quilted(1.0, 1.0),
             Average => PatternKind::Average,
+            Function => PatternKind::Function(std::sync::Arc::new(self.parse_function(t, false)?)),
+            PigmentPattern => {
+                self.expect_open("pigment_pattern")?;
+                let base = self.defaults.pigment.clone();
+                PatternKind::PigmentPattern(std::boxed::Box::new(self.parse_pigment_body(base)?))
+            }
             _ => return Err(self.diag(Diagnostic::unsupported(t.span, &format!("the {} pattern", k.as_str())))),
         })
     }

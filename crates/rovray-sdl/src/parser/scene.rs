@@ -209,8 +209,11 @@ impl Parser {
                 let kw = self.next()?;
                 Value::Rainbow(Rc::new(self.parse_rainbow(kw)?))
             }
-            Function | Spline | Media | Density | Material | PigmentMap | NormalMap | TextureMap | SlopeMap
-            | DensityMap => {
+            Function => {
+                let kw = self.next()?;
+                Value::Function(std::sync::Arc::new(self.parse_function(kw, true)?))
+            }
+            Spline | Media | Density | Material | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

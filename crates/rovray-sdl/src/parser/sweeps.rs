@@ -219,3 +219,125 @@ impl Parser {
         self.finish_object(obj, kw, "prism")
     }
 }
+
+impl Parser {
+    /// `blob { threshold t sphere { c, r, [strength] s } cylinder { … } component s, r, c … }`.
+    pub(super) fn parse_blob(&mut self, kw: Tok) -> PResult<Object> {
+        use rovray_scene::{BlobComponent, BlobKind, Transform, TransformOp};
+        self.expect_open("blob")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "blob");
+        }
+        let mut threshold = 1.0;
+        let mut components: Vec<BlobComponent> = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.keyword() {
+                Some(Keyword::Threshold) => threshold = self.parse_float()?,
+                Some(Keyword::Component) => {
+                    let strength = self.parse_float()?;
+                    self.opt_comma()?;
+                    let radius = self.parse_float()?;
+                    self.opt_comma()?;
+                    let centre = self.parse_vector()?;
+                    components.push(BlobComponent {
+                        kind: BlobKind::Sphere { centre },
+                        radius,
+                        strength,
+                        transform: None,
+                        texture: None,
+                    });
+                }
+                Some(k @ (Keyword::Sphere | Keyword::Cylinder)) => {
+                    self.expect_open(k.as_str())?;
+                    let mut c = if k == Keyword::Sphere {
+                        let centre = self.parse_vector()?;
+                        self.opt_comma()?;
+                        let radius = self.parse_float()?;
+                        BlobComponent {
+                            kind: BlobKind::Sphere { centre },
+                            radius,
+                            strength: 0.0,
+                            transform: None,
+                            texture: None,
+                        }
+                    } else {
+                        let base = self.parse_vector()?;
+                        self.opt_comma()?;
+                        let apex = self.parse_vector()?;
+                        self.opt_comma()?;
+                        let radius = self.parse_float()?;
+                        let axis = apex - base;
+                        let length = axis.length();
+                        if length < 1e-10 {
+                            return self.err(t.span, "Degenerate cylindrical component in blob.");
+                        }
+                        let axis = axis * (1.0 / length);
+                        BlobComponent {
+                            kind: BlobKind::Cylinder { length },
+                            radius,
+                            strength: 0.0,
+                            transform: Some(Transform::coordinate_frame(base, axis, 1.0, 1.0)),
+                            texture: None,
+                        }
+                    };
+                    self.opt_comma()?;
+                    self.accept_kw(Keyword::Strength)?;
+                    c.strength = self.parse_float()?;
+                    // Element modifiers.
+                    loop {
+                        let m = self.next()?;
+                        match m.keyword() {
+                            _ if m.is(crate::lexer::Punct::RBrace) => break,
+                            Some(mk) if super::transform::is_transform_keyword(mk) => {
+                                let (op, tr) = self.parse_transform_statement(m)?;
+                                if let Some(tex) = &mut c.texture {
+                                    std::sync::Arc::make_mut(tex).transform(&tr);
+                                }
+                                match (&mut c.kind, &mut c.transform) {
+                                    (BlobKind::Sphere { centre }, None) => match op {
+                                        TransformOp::Translate(v) => *centre += v,
+                                        TransformOp::Rotate(_) => *centre = tr.point(*centre),
+                                        TransformOp::Scale(v) if v.x == v.y && v.x == v.z => {
+                                            *centre *= v.x;
+                                            c.radius *= v.x.abs();
+                                        }
+                                        _ => c.transform = Some(tr),
+                                    },
+                                    (_, Some(old)) => *old = old.then(&tr),
+                                    (_, None) => c.transform = Some(tr),
+                                }
+                            }
+                            Some(Keyword::Texture) => {
+                                self.expect_open("texture")?;
+                                c.texture = Some(std::sync::Arc::new(self.parse_texture_body()?));
+                            }
+                            Some(mk @ (Keyword::Pigment | Keyword::Normal | Keyword::Finish)) => {
+                                return Err(self.diag(crate::diagnostic::Diagnostic::unsupported(
+                                    m.span,
+                                    &format!("blob component {}", mk.as_str()),
+                                )));
+                            }
+                            _ => return self.no_matching(k.as_str(), m),
+                        }
+                    }
+                    components.push(c);
+                }
+                _ => {
+                    self.unget(t);
+                    break;
+                }
+            }
+        }
+        components.reverse();
+        let obj = Object::new(
+            Shape::Blob {
+                threshold,
+                components,
+                sturm: false,
+            },
+            kw.span,
+        );
+        self.finish_object(obj, kw, "blob")
+    }
+}

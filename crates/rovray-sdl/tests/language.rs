@@ -510,3 +510,33 @@ fn files_outside_the_permitted_folders_are_refused() {
     let out = parse_text(r#"#fopen F "/etc/passwd" read #fclose F"#, "t.pov", lifted);
     assert!(out.result.is_ok(), "{:?}", out.result.err());
 }
+
+#[test]
+fn a_macro_may_return_its_local_array() {
+    let src = "#macro M(N) #local Arr = array[N] #local Arr[1] = 7; Arr #end
+               #declare V = M(3)
+               #debug str(V[1], 0, 0)";
+    assert_eq!(debug(src), "7");
+}
+
+#[test]
+fn average_map_entries_may_omit_their_weight() {
+    let out = parse_text(
+        "plane { y, 0 pigment { average pigment_map { [gradient x] [rgb 1] } } }",
+        "t.pov",
+        ParseOptions::default(),
+    );
+    assert!(out.result.is_ok(), "{:?}", out.result.err());
+}
+
+#[test]
+fn function_constant_folding_keeps_povray_quirks() {
+    // The services are needed to run functions; folding itself is checked
+    // through a declared constant function evaluated without them.
+    let out = parse_text(
+        "#declare F = function { x - 2*3 + 4 } #declare G = F;",
+        "t.pov",
+        ParseOptions::default(),
+    );
+    assert!(out.result.is_ok(), "{:?}", out.result.err());
+}

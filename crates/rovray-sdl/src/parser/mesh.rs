@@ -145,6 +145,16 @@ impl Parser {
         }
     }
 
+    /// Whether `t` starts a texture index after a face (a float), not the
+    /// next face (a vector literal or vector identifier).
+    fn starts_face_texture(&self, t: Tok) -> bool {
+        match t.kind {
+            TokenKind::Punct(Punct::Lt) => false,
+            TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(n)) if n.n == 1),
+            _ => self.starts_expression(t),
+        }
+    }
+
     /// `triangle { p1, p2, p3 }` (keyword read).
     pub(super) fn parse_triangle(&mut self, kw: Tok) -> PResult<Object> {
         self.expect_open("triangle")?;
@@ -381,12 +391,12 @@ impl Parser {
                 // Optional texture indices after the vertex triple.
                 p.next()?;
                 let t = p.peek()?;
-                if p.starts_expression(t) && !t.is(Punct::Lt) {
+                if p.starts_face_texture(t) {
                     tex[0] = p.parse_float()? as i32;
                     count = 1;
                     p.opt_comma()?;
                     let t = p.peek()?;
-                    if p.starts_expression(t) && !t.is(Punct::Lt) {
+                    if p.starts_face_texture(t) {
                         tex[1] = p.parse_float()? as i32;
                         p.opt_comma()?;
                         tex[2] = p.parse_float()? as i32;

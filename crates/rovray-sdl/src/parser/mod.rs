@@ -136,6 +136,8 @@ pub struct Parser {
     /// a `#declare` right-hand side, as in POV-Ray), so a declaration is bound
     /// before a following directive runs.
     directive_block: Option<stream::Nesting>,
+    /// A one-token look-ahead is in progress: no directive may run.
+    lookahead_only: bool,
     /// Lexed include files by path, reused when included again.
     file_cache: HashMap<PathBuf, rovray_scene::FileId>,
     options: ParseOptions,
@@ -205,6 +207,7 @@ impl Parser {
             pushback: Vec::new(),
             conds: Vec::new(),
             directive_block: None,
+            lookahead_only: false,
             file_cache: HashMap::new(),
             access: crate::fileaccess::FileAccess::new(
                 options.io_policy.clone(),

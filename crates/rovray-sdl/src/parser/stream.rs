@@ -255,6 +255,13 @@ impl Parser {
         }
     }
 
+    /// Whether the current cursor is a macro body with no token left.
+    fn macro_body_ends_here(&self) -> bool {
+        self.cursors
+            .last()
+            .is_some_and(|c| c.pos >= c.end && matches!(c.kind, CursorKind::Macro { .. }))
+    }
+
     /// Checks that no directive block opened in the closing cursor is left open.
     fn check_blocks_closed(&self, at: Span) -> PResult<()> {
         let depth = self.cursors.len();
@@ -317,7 +324,7 @@ impl Parser {
 
     /// Whether `#` is executed as a directive at the current position.
     fn directives_blocked(&self) -> bool {
-        self.directive_block == Some(self.nesting())
+        self.lookahead_only || self.directive_block == Some(self.nesting())
     }
 
     /// Runs `f` with directives disabled at the current nesting (the top
@@ -397,7 +404,16 @@ impl Parser {
                     Some(Value::Array(_)) => {
                         // Looking for `[` must not run a directive that
                         // follows a whole-array value (`#declare B = A #declare …`).
-                        let next = self.with_directives_blocked(|p| p.next())?;
+                        // At the very end of a macro body the array is the
+                        // macro's value: it must be taken before the macro's
+                        // locals go (POV-Ray's `Arr` as the last token).
+                        if self.pushback.is_empty() && self.macro_body_ends_here() {
+                            return Ok(tok);
+                        }
+                        let saved = std::mem::replace(&mut self.lookahead_only, true);
+                        let next = self.next();
+                        self.lookahead_only = saved;
+                        let next = next?;
                         self.unget(next);
                         if !next.is(Punct::LBracket) {
                             return Ok(tok);

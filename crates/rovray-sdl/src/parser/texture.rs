@@ -215,6 +215,24 @@ impl Parser {
         }
     }
 
+    /// The value of a pigment or texture map entry; `average` maps may
+    /// leave it out (weight 1).
+    fn map_entry_value(&mut self) -> PResult<f32> {
+        let t = self.peek()?;
+        let numeric = match t.kind {
+            TokenKind::Number(_) | TokenKind::Punct(Punct::LParen | Punct::Minus | Punct::Plus) => true,
+            TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(n)) if n.n == 1),
+            TokenKind::Keyword(k) => super::functions::is_numeric_keyword(k) && !super::expr::is_colour_keyword(k),
+            _ => false,
+        };
+        if !numeric {
+            return Ok(1.0);
+        }
+        let v = self.parse_float()? as f32;
+        self.opt_comma()?;
+        Ok(v)
+    }
+
     /// `pigment_map { [v PIGMENT] … }` (keyword read).
     fn parse_pigment_map(&mut self) -> PResult<BlendMap<Pigment>> {
         self.expect_open("pigment_map")?;
@@ -224,8 +242,7 @@ impl Parser {
             match t.kind {
                 TokenKind::Punct(Punct::RBrace) => break,
                 TokenKind::Punct(Punct::LBracket) => {
-                    let v = self.parse_float()? as f32;
-                    self.opt_comma()?;
+                    let v = self.map_entry_value()?;
                     let base = self.defaults.pigment.clone();
                     entries.push((v, self.pigment_until(base, Punct::RBracket)?));
                 }
@@ -643,8 +660,7 @@ impl Parser {
             match t.kind {
                 TokenKind::Punct(Punct::RBrace) => break,
                 TokenKind::Punct(Punct::LBracket) => {
-                    let v = self.parse_float()? as f32;
-                    self.opt_comma()?;
+                    let v = self.map_entry_value()?;
                     let tex = self.texture_until_bracket()?;
                     entries.push((v, tex));
                 }

@@ -210,9 +210,17 @@ pub fn closest_hit(
     let box_ray = BoxRay::new(ray.origin, ray.direction);
     let mut best: Option<(Hit, u32)> = None;
     let shadow = kind == RayKind::Shadow;
+    crate::shapes::set_shadow_rays(shadow);
     let Scratch { hits, prims, stack } = scratch;
     let mut test = |item: u32, limit: f64| -> f64 {
         let it = &scene.items[item as usize];
+        // Like POV-Ray's Find_Intersection, every object's own box is
+        // tested (a tree leaf may hold several objects).
+        if let Some((lo, hi)) = it.bounds {
+            if !crosses_box(&box_ray, lo, hi, limit) {
+                return limit;
+            }
+        }
         if let Some((lo, hi)) = it.crop {
             if !crosses_box(&box_ray, lo, hi, limit) {
                 return limit;

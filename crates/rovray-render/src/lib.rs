@@ -94,51 +94,60 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
     let cam = CameraRays::new(&scene.camera, w, h);
     let working = scene.settings.assumed_gamma.map_or(Curve::Neutral, Curve::power);
     let blocks: Vec<(u32, u32)> = (0..by).flat_map(|j| (0..bx).map(move |i| (i, j))).collect();
-    let results: Vec<(Vec<Pixel>, RayStats)> = blocks
-        .par_iter()
-        .map(|&(i, j)| {
-            let mut tracer = Tracer::new(&prepared, scene, opts.alpha);
-            let x0 = i * BLOCK;
-            let y0 = j * BLOCK;
-            let x1 = (x0 + BLOCK).min(w);
-            let y1 = (y0 + BLOCK).min(h);
-            let origin_stack = cam
-                .single_origin()
-                .then(|| tracer.containing_interiors(scene.camera.location));
-            let mut sample = |x: f64, y: f64| {
-                // Where the projection sends no ray the sample is transparent black.
-                let Some(ray) = cam.ray(x, y) else {
-                    return TraceColour {
-                        rgb: Rgb::BLACK,
-                        t: 1.0,
-                    };
+    let sequential = prepared.order_dependent;
+    let render_block = |&(i, j): &(u32, u32)| {
+        if !sequential {
+            shapes::reset_thread_state();
+        }
+        let mut tracer = Tracer::new(&prepared, scene, opts.alpha);
+        let x0 = i * BLOCK;
+        let y0 = j * BLOCK;
+        let x1 = (x0 + BLOCK).min(w);
+        let y1 = (y0 + BLOCK).min(h);
+        let origin_stack = cam
+            .single_origin()
+            .then(|| tracer.containing_interiors(scene.camera.location));
+        let mut sample = |x: f64, y: f64| {
+            // Where the projection sends no ray the sample is transparent black.
+            let Some(ray) = cam.ray(x, y) else {
+                return TraceColour {
+                    rgb: Rgb::BLACK,
+                    t: 1.0,
                 };
-                let stack = origin_stack.unwrap_or_else(|| tracer.containing_interiors(ray.origin));
-                tracer.trace_camera_ray(&ray, &stack)
             };
-            let px: Vec<Pixel> = match &opts.antialias {
-                None => (y0..y1)
-                    .flat_map(|y| (x0..x1).map(move |x| (x, y)))
-                    .map(|(x, y)| sample(x as f64, y as f64).into())
-                    .collect(),
-                Some(aa) => {
-                    let rect = aa::BlockRect {
-                        left: x0 as i32,
-                        top: y0 as i32,
-                        width: (x1 - x0) as i32,
-                        height: (y1 - y0) as i32,
-                    };
-                    aa::render_block(aa, working, rect, &mut sample)
-                        .into_iter()
-                        .map(Pixel::from)
-                        .collect()
-                }
-            };
-            let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-            progress(n, total);
-            (px, tracer.stats)
-        })
-        .collect();
+            let stack = origin_stack.unwrap_or_else(|| tracer.containing_interiors(ray.origin));
+            tracer.trace_camera_ray(&ray, &stack)
+        };
+        let px: Vec<Pixel> = match &opts.antialias {
+            None => (y0..y1)
+                .flat_map(|y| (x0..x1).map(move |x| (x, y)))
+                .map(|(x, y)| sample(x as f64, y as f64).into())
+                .collect(),
+            Some(aa) => {
+                let rect = aa::BlockRect {
+                    left: x0 as i32,
+                    top: y0 as i32,
+                    width: (x1 - x0) as i32,
+                    height: (y1 - y0) as i32,
+                };
+                aa::render_block(aa, working, rect, &mut sample)
+                    .into_iter()
+                    .map(Pixel::from)
+                    .collect()
+            }
+        };
+        let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+        progress(n, total);
+        (px, tracer.stats)
+    };
+    // Isosurfaces carry a cache from ray to ray that changes what is
+    // drawn: such scenes are rendered in POV-Ray's single-thread order.
+    let results: Vec<(Vec<Pixel>, RayStats)> = if sequential {
+        shapes::reset_thread_state();
+        blocks.iter().map(render_block).collect()
+    } else {
+        blocks.par_iter().map(render_block).collect()
+    };
     let mut image = Image {
         width: w,
         height: h,

@@ -10,6 +10,7 @@ use rovray_scene::{Crackle, Pattern, PatternKind, Warp, Wave};
 const EPS: f64 = 1e-10;
 
 /// Scene-wide pattern settings.
+#[derive(Debug)]
 pub struct PatternContext {
     /// Noise generator of patterns that do not choose one.
     pub noise_generator: u8,

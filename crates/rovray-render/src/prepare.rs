@@ -99,7 +99,10 @@ pub struct PreparedScene {
     /// Interiors, deduplicated by identity (shared interiors stay shared).
     pub interiors: Vec<Interior>,
     /// Scene-wide pattern settings.
-    pub patterns: crate::pattern::PatternContext,
+    pub patterns: Arc<crate::pattern::PatternContext>,
+    /// Some primitive keeps state from ray to ray (isosurfaces), so the
+    /// image depends on the order rays are traced in.
+    pub order_dependent: bool,
 }
 
 struct Builder {
@@ -110,6 +113,8 @@ struct Builder {
     hollow: Vec<bool>,
     /// Nesting inside CSG objects while building nodes.
     csg_depth: usize,
+    /// Scene-wide pattern settings, for functions primitives evaluate.
+    patterns: Arc<crate::pattern::PatternContext>,
 }
 
 impl Builder {
@@ -134,6 +139,9 @@ impl Builder {
         if o.clip.is_empty() && o.bound.is_empty() {
             return Some((inner, bounds));
         }
+        if let (Node::Leaf(i), Some(tests)) = (&inner, self.simple_clips(&o.clip)) {
+            self.leaves[*i as usize].prim.set_clips(tests);
+        }
         let mut part =
             |list: &[Object]| -> (Vec<Node>, Vec<Option<Aabb>>) { list.iter().filter_map(|c| self.node(c)).unzip() };
         let (clips, clip_boxes) = part(&o.clip);
@@ -153,6 +161,25 @@ impl Builder {
             },
             bounds,
         ))
+    }
+
+    /// The clip objects as plain primitives, if they all are.
+    fn simple_clips(&self, clips: &[Object]) -> Option<Vec<crate::shapes::ClipTest>> {
+        clips
+            .iter()
+            .map(|c| {
+                if !c.clip.is_empty() {
+                    return None;
+                }
+                let (prim, transform) = Primitive::from_shape(&c.shape, c.transform.as_ref(), &self.patterns)?;
+                let inverted = c.flags.inverse && !matches!(prim, Primitive::Quadric(_));
+                Some(crate::shapes::ClipTest {
+                    prim,
+                    transform,
+                    inverted,
+                })
+            })
+            .collect()
     }
 
     /// The tree of an object's shape (without clips and bounds).
@@ -178,7 +205,7 @@ impl Builder {
             }
             Shape::Light(_) => None,
             shape => {
-                let (mut prim, transform) = Primitive::from_shape(shape, o.transform.as_ref())?;
+                let (mut prim, transform) = Primitive::from_shape(shape, o.transform.as_ref(), &self.patterns)?;
                 if self.csg_depth > 0 {
                     prim.set_in_csg();
                 }
@@ -340,6 +367,10 @@ impl PreparedScene {
             interior_ids: HashMap::new(),
             hollow: Vec::new(),
             csg_depth: 0,
+            patterns: Arc::new(crate::pattern::PatternContext::new(
+                scene.settings.noise_generator,
+                scene.settings.number_of_waves,
+            )),
         };
         let mut items = Vec::new();
         for o in scene.objects.iter().filter(|o| !matches!(o.shape, Shape::Light(_))) {
@@ -368,8 +399,9 @@ impl PreparedScene {
         let boxes: Vec<Aabb> = bounded.iter().map(|&i| items[i as usize].bounds.unwrap()).collect();
         let mut bvh = Bvh::build(&boxes);
         bvh.renumber(&bounded);
-        let s = &scene.settings;
+        let order_dependent = b.leaves.iter().any(|l| matches!(l.prim, Primitive::Isosurface(_)));
         PreparedScene {
+            order_dependent,
             items,
             bvh,
             unbounded,
@@ -382,7 +414,7 @@ impl PreparedScene {
             leaves: b.leaves,
             materials: b.materials,
             interiors: b.interiors,
-            patterns: crate::pattern::PatternContext::new(s.noise_generator, s.number_of_waves),
+            patterns: b.patterns,
         }
     }
 }

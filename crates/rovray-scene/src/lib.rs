@@ -9,6 +9,7 @@ mod camera;
 mod colour;
 mod function;
 mod glyph;
+mod isosurface;
 mod light;
 mod mesh;
 mod object;
@@ -26,6 +27,7 @@ pub use camera::{Camera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
 pub use function::{Expr, Function, FunctionBody, Member, Op1, Op2};
 pub use glyph::{Glyph, GlyphSegment};
+pub use isosurface::{IsoContainer, Isosurface};
 pub use light::{AreaLight, LightKind, LightSource};
 pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,

@@ -185,6 +185,8 @@ pub enum Shape {
         /// Outline and depth (shared by the characters that use it).
         glyph: Arc<crate::Glyph>,
     },
+    /// `isosurface`: the zero set of a function.
+    Isosurface(Box<crate::Isosurface>),
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.

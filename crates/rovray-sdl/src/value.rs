@@ -93,6 +93,17 @@ pub struct MacroDef {
     pub span: Span,
 }
 
+/// A `material`: what it sets of an object's texture and interior.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Material {
+    /// The surface texture.
+    pub texture: Option<std::sync::Arc<Texture>>,
+    /// The texture seen from inside.
+    pub interior_texture: Option<std::sync::Arc<Texture>>,
+    /// The interior.
+    pub interior: Option<std::sync::Arc<Interior>>,
+}
+
 /// An array value.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Array {
@@ -143,6 +154,8 @@ pub enum Value {
     Finish(Rc<Finish>),
     /// An interior.
     Interior(Rc<Interior>),
+    /// A material.
+    Material(Rc<Material>),
     /// A camera.
     Camera(Rc<Camera>),
     /// A transformation.
@@ -180,6 +193,7 @@ impl Value {
             Value::Normal(_) => "normal",
             Value::Finish(_) => "finish",
             Value::Interior(_) => "interior",
+            Value::Material(_) => "material",
             Value::Camera(_) => "camera",
             Value::Transform(_) => "transform",
             Value::ColourMap(_) => "color_map",

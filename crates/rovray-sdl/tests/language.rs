@@ -540,3 +540,58 @@ fn function_constant_folding_keeps_povray_quirks() {
     );
     assert!(out.result.is_ok(), "{:?}", out.result.err());
 }
+
+#[test]
+fn isosurface_settings_defaults_and_corrections() {
+    use rovray_scene::{IsoContainer, Shape};
+    let src = "isosurface { function { x*x + y*y - 0.5 } } \
+               isosurface { function { x } contained_by { sphere { <1, 0, 0>, 2 } } threshold 0.2 \
+                 accuracy 0 max_gradient -1 max_trace 12 open evaluate 1, 2 3 } \
+               isosurface { function { y } contained_by { box { <1, 1, 1>, <-1, -2, -1> } } all_intersections }";
+    let out = parse_text(src, "test.pov", ParseOptions::default());
+    let scene = out.result.expect("parses");
+    let isos: Vec<_> = scene
+        .objects
+        .iter()
+        .map(|o| match &o.shape {
+            Shape::Isosurface(i) => i.clone(),
+            s => panic!("not an isosurface: {s:?}"),
+        })
+        .collect();
+    assert_eq!(isos[0].accuracy, 0.001);
+    assert_eq!(isos[0].max_gradient, 1.1);
+    assert_eq!(isos[0].max_trace, 1);
+    assert!(isos[0].closed);
+    assert!(matches!(isos[0].container, IsoContainer::Box { min, max } if min.x == -1.0 && max.z == 1.0));
+    assert_eq!(isos[1].threshold, 0.2);
+    assert_eq!(
+        (isos[1].accuracy, isos[1].max_gradient, isos[1].max_trace),
+        (0.001, 1.1, 10)
+    );
+    assert!(!isos[1].closed);
+    assert_eq!(isos[1].evaluate, Some([1.0, 2.0, 3.0]));
+    assert!(matches!(isos[1].container, IsoContainer::Sphere { radius, .. } if radius == 2.0));
+    assert!(matches!(isos[2].container, IsoContainer::Box { min, max } if min.y == -2.0 && max.y == 1.0));
+    assert_eq!(isos[2].max_trace, 10);
+    let warnings: Vec<&str> = out.warnings.iter().map(|w| w.message.as_str()).collect();
+    assert_eq!(
+        warnings,
+        [
+            "Isosurface 'accuracy' is not positive. Using 0.001 (default).",
+            "Isosurface 'max_gradient' is not positive. Using 1.1 (default).",
+            "Isosurface 'max_trace' exceeds maximum of 10. Using maximum.",
+        ]
+    );
+}
+
+#[test]
+fn isosurface_errors_use_povray_wording() {
+    assert_eq!(
+        error("isosurface { contained_by { box { -1, 1 } } function { x } }"),
+        "Expected 'function', contained_by found instead"
+    );
+    assert_eq!(
+        error("isosurface { function { x } contained_by { box { -1, 1 } scale 2 } }"),
+        "No matching } in 'contained_by', scale found instead"
+    );
+}

@@ -103,6 +103,27 @@ pub fn plane_hits(ray: &Ray, transform: Option<&Transform>, normal: DVec3, dista
 /// All hits of a box: the slab method with POV-Ray's side tie-breaking.
 pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, out: &mut Vec<PrimHit>) {
     let (p, d) = local_ray(ray, transform);
+    let Some((tmin, smin, tmax, smax)) = box_slabs(p, d, c1, c2) else {
+        return;
+    };
+    if tmin > DEPTH_TOLERANCE {
+        out.push(PrimHit {
+            t: tmin,
+            kind: smin,
+            param: 0.0,
+        });
+    }
+    out.push(PrimHit {
+        t: tmax,
+        kind: smax,
+        param: 0.0,
+    });
+}
+
+/// POV-Ray's box test of the ray `p + t·d` (t ≥ 0): the entry and exit
+/// distances and the sides (box hit kinds) there; the entry is 0 when
+/// `p` is inside. None when the ray misses or the box lies behind it.
+pub fn box_slabs(p: DVec3, d: DVec3, c1: DVec3, c2: DVec3) -> Option<(f64, u32, f64, u32)> {
     let mut tmin = 0.0f64;
     let mut tmax = BOUND_HUGE;
     let mut smin = Side::MinX;
@@ -117,7 +138,7 @@ pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, 
         };
         let t = (far - p.x) / d.x;
         if t < tmin {
-            return;
+            return None;
         }
         if t <= tmax {
             smax = sfar;
@@ -126,13 +147,13 @@ pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, 
         let t = (near - p.x) / d.x;
         if t >= tmin {
             if t > tmax {
-                return;
+                return None;
             }
             smin = snear;
             tmin = t;
         }
     } else if p.x < c1.x || p.x > c2.x {
-        return;
+        return None;
     }
     // Y and Z slabs: nearly equal distances keep the side the ray meets more head-on.
     for axis in 1..3 {
@@ -151,7 +172,7 @@ pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, 
             };
             let t = (far - pp) / dp;
             if t < tmin {
-                return;
+                return None;
             }
             if t <= tmax - tol {
                 smax = sfar;
@@ -162,7 +183,7 @@ pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, 
             let t = (near - pp) / dp;
             if t >= tmin + tol {
                 if t > tmax {
-                    return;
+                    return None;
                 }
                 smin = snear;
                 tmin = t;
@@ -170,24 +191,13 @@ pub fn box_hits(ray: &Ray, transform: Option<&Transform>, c1: DVec3, c2: DVec3, 
                 smin = snear;
             }
         } else if pp < lo || pp > hi {
-            return;
+            return None;
         }
     }
     if tmax < tol {
-        return;
+        return None;
     }
-    if tmin > tol {
-        out.push(PrimHit {
-            t: tmin,
-            kind: smin as u32,
-            param: 0.0,
-        });
-    }
-    out.push(PrimHit {
-        t: tmax,
-        kind: smax as u32,
-        param: 0.0,
-    });
+    Some((tmin, smin as u32, tmax, smax as u32))
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@ mod blob;
 mod cone;
 mod disc;
 mod glyph;
+mod isosurface;
 mod lathe;
 mod poly;
 mod prism;
@@ -19,11 +20,14 @@ mod superellipsoid;
 mod torus;
 mod triangle;
 
+use crate::pattern::PatternContext;
 use crate::ray::Ray;
 use glam::DVec3;
 use rovray_scene::{Shape, Transform};
+use std::sync::Arc;
 
 pub use basic::transform_box;
+pub use isosurface::{reset_thread_state, set_shadow_rays, ClipTest};
 
 /// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).
 pub const DEPTH_TOLERANCE: f64 = 1e-6;
@@ -95,13 +99,20 @@ pub enum Primitive {
     Blob(blob::Blob),
     /// One extruded glyph of a `text` object.
     Glyph(glyph::GlyphShape),
+    /// Isosurface.
+    Isosurface(Box<isosurface::IsoShape>),
 }
 
 impl Primitive {
     /// The primitive for an IR shape and its transformation: the canonical
     /// transformation some shapes need (cylinder, cone, disc) is composed
-    /// in front of the object's. Returns None for non-geometric shapes.
-    pub fn from_shape(shape: &Shape, transform: Option<&Transform>) -> Option<(Primitive, Option<Transform>)> {
+    /// in front of the object's; `patterns` serves functions evaluated
+    /// while tracing. Returns None for non-geometric shapes.
+    pub fn from_shape(
+        shape: &Shape,
+        transform: Option<&Transform>,
+        patterns: &Arc<PatternContext>,
+    ) -> Option<(Primitive, Option<Transform>)> {
         let user = transform.copied();
         let with = |canonical: Transform| {
             Some(match &user {
@@ -199,6 +210,10 @@ impl Primitive {
                 sturm,
             } => (Primitive::Blob(blob::Blob::new(components, *threshold, *sturm)), user),
             Shape::Glyph { glyph } => (Primitive::Glyph(glyph::GlyphShape::new(glyph)), user),
+            Shape::Isosurface(iso) => (
+                Primitive::Isosurface(Box::new(isosurface::IsoShape::new(iso, patterns.clone()))),
+                user,
+            ),
             Shape::Csg(_) | Shape::Light(_) => return None,
         })
     }
@@ -223,6 +238,7 @@ impl Primitive {
             Primitive::Prism(p) => p.intersect(ray, transform, out),
             Primitive::Blob(b) => b.intersect(ray, transform, out),
             Primitive::Glyph(g) => g.intersect(ray, transform, out),
+            Primitive::Isosurface(i) => i.intersect(ray, transform, out),
         }
     }
 
@@ -246,6 +262,7 @@ impl Primitive {
             Primitive::Prism(pr) => pr.normal(p, kind, param, transform),
             Primitive::Blob(b) => b.normal(p, transform),
             Primitive::Glyph(g) => g.normal(kind, param, transform),
+            Primitive::Isosurface(i) => i.normal(p, kind, transform),
         }
     }
 
@@ -275,9 +292,18 @@ impl Primitive {
             Primitive::Prism(pr) => pr.inside_local(p),
             Primitive::Blob(b) => b.inside_local(p),
             Primitive::Glyph(g) => g.inside_local(p),
+            Primitive::Isosurface(i) => i.inside_local(p),
             Primitive::Quadric(_) | Primitive::Mesh(_) | Primitive::Triangle(_) | Primitive::Polygon(_) => {
                 unreachable!("handled above")
             }
+        }
+    }
+
+    /// Hands an isosurface its `clipped_by` shapes (other primitives
+    /// leave clipping to the tree).
+    pub fn set_clips(&mut self, clips: Vec<ClipTest>) {
+        if let Primitive::Isosurface(i) = self {
+            i.set_clips(clips);
         }
     }
 
@@ -310,6 +336,7 @@ impl Primitive {
             Primitive::Prism(p) => p.local_bounds(),
             Primitive::Blob(b) => b.local_bounds(),
             Primitive::Glyph(g) => g.local_bounds(),
+            Primitive::Isosurface(i) => i.local_bounds(),
             Primitive::Plane { .. } | Primitive::Quadric(_) | Primitive::Poly(_) => return None,
         };
         Some(match transform {

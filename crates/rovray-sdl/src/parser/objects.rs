@@ -114,6 +114,7 @@ impl Parser {
             Sor => self.parse_sor(t),
             Prism => self.parse_prism(t),
             Blob => self.parse_blob(t),
+            Isosurface => self.parse_isosurface(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
         }
@@ -483,7 +484,18 @@ impl Parser {
                     self.expect_open("interior_texture")?;
                     obj.interior_texture = Some(Arc::new(self.parse_texture_body()?));
                 }
-                Material => return self.unsupported_value(t, "material"),
+                Material => {
+                    self.expect_open("material")?;
+                    let base = crate::value::Material {
+                        texture: obj.texture.take(),
+                        interior_texture: obj.interior_texture.take(),
+                        interior: obj.interior.take(),
+                    };
+                    let m = self.parse_material_body(base)?;
+                    obj.texture = m.texture;
+                    obj.interior_texture = m.interior_texture;
+                    obj.interior = m.interior;
+                }
                 NoShadow => obj.flags.no_shadow = true,
                 NoImage => obj.flags.no_image = self.optional_bool()?,
                 NoReflection => obj.flags.no_reflection = self.optional_bool()?,

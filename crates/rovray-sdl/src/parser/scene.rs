@@ -213,7 +213,12 @@ impl Parser {
                 let kw = self.next()?;
                 Value::Function(std::sync::Arc::new(self.parse_function(kw, true)?))
             }
-            Spline | Media | Density | Material | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
+            Material => {
+                self.next()?;
+                self.expect_open("material")?;
+                Value::Material(Rc::new(self.parse_material_body(crate::value::Material::default())?))
+            }
+            Spline | Media | Density | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

@@ -26,16 +26,8 @@ impl Parser {
             match t.keyword() {
                 Some(Keyword::Texture) => {
                     // Like an object's texture statement: layered on top.
-                    self.expect_open("texture")?;
-                    let new = self.parse_texture_body()?;
-                    let tex = match m.texture.take() {
-                        Some(old) => {
-                            let old = Arc::try_unwrap(old).unwrap_or_else(|t| (*t).clone());
-                            self.stack_layers(t, vec![old, new])?
-                        }
-                        None => new,
-                    };
-                    m.texture = Some(Arc::new(tex));
+                    let old = m.texture.take();
+                    m.texture = Some(self.layer_texture(t, old)?);
                 }
                 Some(Keyword::InteriorTexture) => {
                     self.expect_open("interior_texture")?;

@@ -420,6 +420,20 @@ impl Parser {
         }
     }
 
+    /// A `texture { }` statement (keyword `at` read) layered over the
+    /// texture already attached, if any.
+    pub(super) fn layer_texture(&mut self, at: Tok, old: Option<Arc<Texture>>) -> PResult<Arc<Texture>> {
+        self.expect_open("texture")?;
+        let new = self.parse_texture_body()?;
+        Ok(Arc::new(match old {
+            Some(old) => {
+                let old = Arc::try_unwrap(old).unwrap_or_else(|t| (*t).clone());
+                self.stack_layers(at, vec![old, new])?
+            }
+            None => new,
+        }))
+    }
+
     /// Object modifiers in any order, up to and including `}`.
     fn object_mods(&mut self, obj: &mut Object, block: &str) -> PResult<Tok> {
         use Keyword::*;
@@ -442,17 +456,8 @@ impl Parser {
                     obj.apply(op, &tr);
                 }
                 Texture => {
-                    // A new texture is layered over the ones already attached.
-                    self.expect_open("texture")?;
-                    let new = self.parse_texture_body()?;
-                    let tex = match obj.texture.take() {
-                        Some(old) => {
-                            let old = Arc::try_unwrap(old).unwrap_or_else(|t| (*t).clone());
-                            self.stack_layers(t, vec![old, new])?
-                        }
-                        None => new,
-                    };
-                    obj.texture = Some(Arc::new(tex));
+                    let old = obj.texture.take();
+                    obj.texture = Some(self.layer_texture(t, old)?);
                 }
                 Pigment => {
                     self.expect_open("pigment")?;

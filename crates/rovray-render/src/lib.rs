@@ -6,6 +6,7 @@ mod aa;
 mod bvh;
 mod camera;
 mod function;
+mod image_map;
 mod interior;
 mod intersect;
 mod jitter;

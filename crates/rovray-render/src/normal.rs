@@ -36,6 +36,7 @@ pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVe
     let gen = pattern.noise_generator.unwrap_or(ctx.noise_generator);
     match &pattern.kind {
         PatternKind::Bumps => np += dnoise(q) * a,
+        PatternKind::BumpMap(m) => np = crate::image_map::bump(m, q, np, a),
         PatternKind::Dents => np += dnoise(q) * (a * noise(q, gen).powi(3)),
         PatternKind::Wrinkles => {
             let mut sum = DVec3::ZERO;

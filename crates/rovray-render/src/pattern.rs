@@ -133,6 +133,9 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
                 v
             }
         }
+        PatternKind::ImagePattern(m) => crate::image_map::pattern_value(m, p),
+        PatternKind::ImageMap(m) => crate::image_map::pattern_value(m, p),
+        PatternKind::BumpMap(_) => 0.0,
         PatternKind::PigmentPattern(pigment) => {
             let c = crate::pigment::evaluate(ctx, pigment, p);
             (0.297 * c.r as f64 + 0.589 * c.g as f64 + 0.114 * c.b as f64) as f32 as f64

@@ -22,6 +22,10 @@ pub fn evaluate(ctx: &PatternContext, pigment: &Pigment, p: DVec3) -> Rgbft {
             let (v, q) = value(ctx, pattern, p);
             lookup(map, v, |sub| evaluate(ctx, sub, q))
         }
+        Pigment::Image(pattern) => match &pattern.kind {
+            PatternKind::ImageMap(m) => crate::image_map::colour(m, warp_point(pattern, p)),
+            _ => Rgbft::default(),
+        },
     }
 }
 

@@ -142,17 +142,17 @@ impl Builder {
         if let (Node::Leaf(i), Some(tests)) = (&inner, self.simple_clips(&o.clip)) {
             self.leaves[*i as usize].prim.set_clips(tests);
         }
-        let mut part =
-            |list: &[Object]| -> (Vec<Node>, Vec<Option<Aabb>>) { list.iter().filter_map(|c| self.node(c)).unzip() };
-        let (clips, clip_boxes) = part(&o.clip);
-        let (bound_nodes, _) = part(&o.bound);
-        // Visible points lie inside every clip object.
-        let bounds = clip_boxes.iter().flatten().fold(bounds, |acc, b| {
-            Some(match acc {
-                None => *b,
-                Some(a) => (a.0.max(b.0), a.1.min(b.1)),
-            })
-        });
+        let mut clips = Vec::new();
+        let mut clip_box: Option<Aabb> = None;
+        for c in &o.clip {
+            let Some((node, b)) = self.node(c) else { continue };
+            clips.push(node);
+            if let (Some(b), false) = (b, c.flags.inverse) {
+                clip_box = Some(clip_box.map_or(b, |a| (a.0.max(b.0), a.1.min(b.1))));
+            }
+        }
+        let bound_nodes: Vec<Node> = o.bound.iter().filter_map(|c| self.node(c)).map(|(n, _)| n).collect();
+        let bounds = clipped_bounds(o, bounds, clip_box);
         Some((
             Node::Clipped {
                 inner: Box::new(inner),
@@ -330,6 +330,21 @@ fn single_precision(b: Aabb) -> Aabb {
     let lo = b.0.as_vec3().as_dvec3();
     let size = (b.1 - b.0).as_vec3().as_dvec3();
     (lo, lo + size)
+}
+
+/// The box POV-Ray gives a clipped object: the clip objects' common box
+/// replaces the object's own when it is smaller (by volume; the two are
+/// not intersected), and a quadric is first narrowed to the clip box.
+fn clipped_bounds(o: &Object, own: Option<Aabb>, clip: Option<Aabb>) -> Option<Aabb> {
+    let Some(clip) = clip else { return own };
+    let own = match &o.shape {
+        Shape::Quadric { coeffs } => crate::shapes::quadric_clip_bounds(coeffs, clip).or(own),
+        _ => own,
+    };
+    match own {
+        Some(b) if volume(b) <= volume(clip) => Some(b),
+        _ => Some(clip),
+    }
 }
 
 /// Volume of a box (negative when it is empty).

@@ -9,6 +9,7 @@ mod camera;
 mod colour;
 mod function;
 mod glyph;
+mod image;
 mod isosurface;
 mod light;
 mod mesh;
@@ -27,6 +28,7 @@ pub use camera::{Camera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
 pub use function::{Expr, Function, FunctionBody, Member, Op1, Op2};
 pub use glyph::{Glyph, GlyphSegment};
+pub use image::{HeightField, ImageData, ImageMap, MapType};
 pub use isosurface::{IsoContainer, Isosurface};
 pub use light::{AreaLight, LightKind, LightSource};
 pub use mesh::{

@@ -187,6 +187,8 @@ pub enum Shape {
     },
     /// `isosurface`: the zero set of a function.
     Isosurface(Box<crate::Isosurface>),
+    /// `height_field`: a grid of heights in the unit cube.
+    HeightField(Box<crate::HeightField>),
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.

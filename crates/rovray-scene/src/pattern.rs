@@ -116,6 +116,12 @@ pub enum PatternKind {
     Function(std::sync::Arc<crate::Function>),
     /// `pigment_pattern { … }`: the grey value of a pigment.
     PigmentPattern(Box<crate::Pigment>),
+    /// `image_map` (the colours of an `image_map` pigment).
+    ImageMap(std::sync::Arc<crate::ImageMap>),
+    /// `image_pattern`: the grey (or alpha) of an image.
+    ImagePattern(std::sync::Arc<crate::ImageMap>),
+    /// `bump_map`: heights from an image (normals only).
+    BumpMap(std::sync::Arc<crate::ImageMap>),
     /// `spiral1 n`.
     Spiral1(i32),
     /// `spiral2 n`.

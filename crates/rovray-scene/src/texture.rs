@@ -21,6 +21,9 @@ pub enum Pigment {
         /// Its pigment map.
         map: BlendMap<Pigment>,
     },
+    /// `image_map`: colours read from an image; the pattern holds the
+    /// transformations and warps, its kind the image.
+    Image(Box<Pattern>),
 }
 
 impl Default for Pigment {
@@ -36,7 +39,9 @@ impl Pigment {
     pub fn transform(&mut self, t: &Transform) {
         match self {
             Pigment::Solid(_) => {}
-            Pigment::Colours { pattern, .. } | Pigment::Pigments { pattern, .. } => pattern.transform(t),
+            Pigment::Colours { pattern, .. } | Pigment::Pigments { pattern, .. } | Pigment::Image(pattern) => {
+                pattern.transform(t)
+            }
         }
     }
 
@@ -46,6 +51,10 @@ impl Pigment {
             Pigment::Solid(c) => !c.is_opaque(),
             Pigment::Colours { map, .. } => map.entries.iter().any(|(_, c)| !c.is_opaque()),
             Pigment::Pigments { map, .. } => map.entries.iter().any(|(_, p)| p.may_be_transparent()),
+            Pigment::Image(pattern) => match &pattern.kind {
+                crate::PatternKind::ImageMap(m) => m.image.may_be_transparent() || m.once,
+                _ => false,
+            },
         }
     }
 }

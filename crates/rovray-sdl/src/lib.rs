@@ -10,6 +10,7 @@
 pub mod diagnostic;
 pub mod fileaccess;
 pub mod fonts;
+pub mod images;
 pub mod intern;
 pub mod keywords;
 pub mod lexer;

@@ -9,6 +9,7 @@ mod blob;
 mod cone;
 mod disc;
 mod glyph;
+mod heightfield;
 mod isosurface;
 mod lathe;
 mod poly;
@@ -101,6 +102,8 @@ pub enum Primitive {
     Glyph(glyph::GlyphShape),
     /// Isosurface.
     Isosurface(Box<isosurface::IsoShape>),
+    /// Height field.
+    HeightField(Box<heightfield::HeightFieldShape>),
 }
 
 impl Primitive {
@@ -214,6 +217,10 @@ impl Primitive {
                 Primitive::Isosurface(Box::new(isosurface::IsoShape::new(iso, patterns.clone()))),
                 user,
             ),
+            Shape::HeightField(hf) => (
+                Primitive::HeightField(Box::new(heightfield::HeightFieldShape::new(hf))),
+                with(heightfield::HeightFieldShape::canonical(hf)),
+            ),
             Shape::Csg(_) | Shape::Light(_) => return None,
         })
     }
@@ -239,6 +246,7 @@ impl Primitive {
             Primitive::Blob(b) => b.intersect(ray, transform, out),
             Primitive::Glyph(g) => g.intersect(ray, transform, out),
             Primitive::Isosurface(i) => i.intersect(ray, transform, out),
+            Primitive::HeightField(h) => h.intersect(ray, transform, out),
         }
     }
 
@@ -263,6 +271,7 @@ impl Primitive {
             Primitive::Blob(b) => b.normal(p, transform),
             Primitive::Glyph(g) => g.normal(kind, param, transform),
             Primitive::Isosurface(i) => i.normal(p, kind, transform),
+            Primitive::HeightField(h) => h.normal(p, kind, transform),
         }
     }
 
@@ -293,17 +302,20 @@ impl Primitive {
             Primitive::Blob(b) => b.inside_local(p),
             Primitive::Glyph(g) => g.inside_local(p),
             Primitive::Isosurface(i) => i.inside_local(p),
+            Primitive::HeightField(h) => h.inside_local(p),
             Primitive::Quadric(_) | Primitive::Mesh(_) | Primitive::Triangle(_) | Primitive::Polygon(_) => {
                 unreachable!("handled above")
             }
         }
     }
 
-    /// Hands an isosurface its `clipped_by` shapes (other primitives
+    /// Hands an isosurface or height field its `clipped_by` shapes (other primitives
     /// leave clipping to the tree).
     pub fn set_clips(&mut self, clips: Vec<ClipTest>) {
-        if let Primitive::Isosurface(i) = self {
-            i.set_clips(clips);
+        match self {
+            Primitive::Isosurface(i) => i.set_clips(clips),
+            Primitive::HeightField(h) => h.set_clips(clips),
+            _ => {}
         }
     }
 
@@ -315,6 +327,7 @@ impl Primitive {
             Primitive::Lathe(l) => l.in_csg = true,
             Primitive::Sor(s) => s.in_csg = true,
             Primitive::Blob(b) => b.in_csg = true,
+            Primitive::HeightField(h) => h.in_csg = true,
             _ => {}
         }
     }
@@ -337,6 +350,7 @@ impl Primitive {
             Primitive::Blob(b) => b.local_bounds(),
             Primitive::Glyph(g) => g.local_bounds(),
             Primitive::Isosurface(i) => i.local_bounds(),
+            Primitive::HeightField(h) => h.local_bounds(),
             Primitive::Plane { .. } | Primitive::Quadric(_) | Primitive::Poly(_) => return None,
         };
         Some(match transform {
@@ -344,6 +358,11 @@ impl Primitive {
             Some(t) => transform_box(lo, hi, t),
         })
     }
+}
+
+/// The box of a quadric with coefficients `coeffs` clipped to `clip`.
+pub fn quadric_clip_bounds(coeffs: &[f64; 10], clip: (DVec3, DVec3)) -> Option<(DVec3, DVec3)> {
+    quadric::Quadric { c: *coeffs }.clip_bounds(clip.0, clip.1)
 }
 
 /// A local ray: origin and unit direction in the shape's space, and the

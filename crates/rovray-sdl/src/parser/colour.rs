@@ -2,20 +2,12 @@
 //! expression form with POV-Ray's promotion rules (`color 0.5` sets all five
 //! channels).
 
+use super::image::srgb_decode;
 use super::{PResult, Parser};
 use crate::keywords::Keyword;
 use crate::lexer::TokenKind;
 use crate::value::Num;
 use rovray_scene::{Rgb, Rgbft};
-
-/// Decodes an sRGB-encoded channel to linear.
-fn srgb_decode(v: f64) -> f64 {
-    if v <= 0.04045 {
-        v / 12.92
-    } else {
-        ((v + 0.055) / 1.055).powf(2.4)
-    }
-}
 
 impl Parser {
     /// A colour as a 5-component number.

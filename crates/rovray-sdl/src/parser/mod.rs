@@ -16,6 +16,8 @@ mod expr;
 mod fileio;
 mod function;
 mod functions;
+mod heightfield;
+mod image;
 mod isosurface;
 mod light;
 mod material;

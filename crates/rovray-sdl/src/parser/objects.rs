@@ -115,6 +115,7 @@ impl Parser {
             Prism => self.parse_prism(t),
             Blob => self.parse_blob(t),
             Isosurface => self.parse_isosurface(t),
+            HeightField => self.parse_height_field(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
         }

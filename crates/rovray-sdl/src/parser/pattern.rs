@@ -137,6 +137,15 @@ impl Parser {
             Quilted => PatternKind::Quilted(1.0, 1.0),
             Average => PatternKind::Average,
             Function => PatternKind::Function(std::sync::Arc::new(self.parse_function(t, false)?)),
+            ImageMap => PatternKind::ImageMap(std::sync::Arc::new(
+                self.parse_image_block(t, super::image::ImageUse::Colours)?.0,
+            )),
+            ImagePattern => PatternKind::ImagePattern(std::sync::Arc::new(
+                self.parse_image_block(t, super::image::ImageUse::Values)?.0,
+            )),
+            BumpMap => PatternKind::BumpMap(std::sync::Arc::new(
+                self.parse_image_block(t, super::image::ImageUse::Values)?.0,
+            )),
             PigmentPattern => {
                 self.expect_open("pigment_pattern")?;
                 let base = self.defaults.pigment.clone();

@@ -36,6 +36,7 @@ impl PigmentBuilder {
                 b.pattern = Some(*pattern);
                 b.pigment_map = Some(map);
             }
+            Pigment::Image(pattern) => b.pattern = Some(*pattern),
         }
         b
     }
@@ -44,6 +45,9 @@ impl PigmentBuilder {
         let Some(pattern) = self.pattern else {
             return Pigment::Solid(self.solid);
         };
+        if matches!(pattern.kind, PatternKind::ImageMap(_)) {
+            return Pigment::Image(Box::new(pattern));
+        }
         if let Some(map) = self.pigment_map {
             return Pigment::Pigments {
                 pattern: Box::new(pattern),
@@ -267,7 +271,21 @@ impl Parser {
             }
         }
         if let TokenKind::Keyword(k) = t.kind {
-            if is_pattern_keyword(k) {
+            if k == Keyword::BumpMap {
+                // The amount is the map's own bump_size (0.5 by default)
+                // unless a trailing amount or bump_size follows.
+                let (map, size) = self.parse_image_block(t, super::image::ImageUse::Values)?;
+                let mut normal = n.take().unwrap_or_else(plain_normal);
+                normal.pattern = Pattern::new(PatternKind::BumpMap(std::sync::Arc::new(map)));
+                normal.amount = size.unwrap_or(0.5) as f32;
+                self.opt_comma()?;
+                let next = self.peek()?;
+                if self.starts_expression(next) {
+                    normal.amount = self.parse_float()? as f32;
+                }
+                n = Some(normal);
+                t = self.next()?;
+            } else if is_pattern_keyword(k) {
                 let kind = self.pattern_head(t)?;
                 if list_size(&kind) > 0 && self.starts_normal_list()? {
                     return Err(self.diag(Diagnostic::unsupported(t.span, "normal lists")));

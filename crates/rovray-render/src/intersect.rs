@@ -66,9 +66,15 @@ pub fn inside(scene: &PreparedScene, node: &Node, p: DVec3) -> bool {
             l.prim.inside(p, l.transform.as_deref()) != l.inside_inverted
         }
         Node::Clipped { inner, clips, .. } => clips.iter().all(|c| inside(scene, c, p)) && inside(scene, inner, p),
-        Node::Csg { op, children, bounds } => {
-            let inside_child = |(c, b): (&Node, &Option<Aabb>)| contains(b, p) && inside(scene, c, p);
-            let mut pairs = children.iter().zip(bounds);
+        Node::Csg {
+            op,
+            children,
+            bounds,
+            boxed,
+        } => {
+            let inside_child =
+                |((c, b), &boxed): ((&Node, &Option<Aabb>), &bool)| (!boxed || contains(b, p)) && inside(scene, c, p);
+            let mut pairs = children.iter().zip(bounds).zip(boxed);
             match op {
                 CsgOp::Union | CsgOp::Merge => pairs.any(inside_child),
                 CsgOp::Intersection => pairs.all(inside_child),
@@ -128,7 +134,12 @@ pub fn all_hits(
             }
             out.truncate(w);
         }
-        Node::Csg { op, children, bounds } => {
+        Node::Csg {
+            op,
+            children,
+            bounds,
+            boxed,
+        } => {
             for (i, child) in children.iter().enumerate() {
                 if let Some((lo, hi)) = bounds[i] {
                     if box_ray.entry(lo, hi, f64::INFINITY).is_none() {
@@ -147,9 +158,10 @@ pub fn all_hits(
                     let mut others = children
                         .iter()
                         .zip(bounds)
+                        .zip(boxed)
                         .enumerate()
                         .filter(|&(j, _)| j != i)
-                        .map(|(_, (c, b))| contains(b, p) && inside(scene, c, p));
+                        .map(|(_, ((c, b), &boxed))| (!boxed || contains(b, p)) && inside(scene, c, p));
                     let keep = match op {
                         CsgOp::Intersection => others.all(|x| x),
                         _ => !others.any(|x| x),
@@ -207,6 +219,18 @@ pub fn closest_hit(
     max_t: f64,
     scratch: &mut Scratch,
 ) -> Option<Hit> {
+    closest_item_hit(scene, ray, kind, min_t, max_t, scratch).map(|(h, _)| h)
+}
+
+/// [`closest_hit`] with the index of the item (top-level object) hit.
+pub fn closest_item_hit(
+    scene: &PreparedScene,
+    ray: &Ray,
+    kind: RayKind,
+    min_t: f64,
+    max_t: f64,
+    scratch: &mut Scratch,
+) -> Option<(Hit, u32)> {
     let box_ray = BoxRay::new(ray.origin, ray.direction);
     let mut best: Option<(Hit, u32)> = None;
     let shadow = kind == RayKind::Shadow;
@@ -274,9 +298,40 @@ pub fn closest_hit(
     for &item in &scene.unbounded {
         limit = test(item, limit);
         if limit < 0.0 {
-            return best.map(|(h, _)| h);
+            return best;
         }
     }
     scene.bvh.traverse(&box_ray, limit, stack, test);
-    best.map(|(h, _)| h)
+    best
+}
+
+/// The nearest hit of one item at or beyond `min_t` and before `max_t`,
+/// with its leaf (POV-Ray's test of a single object, as its shadow cache
+/// does).
+pub fn item_hit(
+    scene: &PreparedScene,
+    item: u32,
+    ray: &Ray,
+    min_t: f64,
+    max_t: f64,
+    scratch: &mut Scratch,
+) -> Option<Hit> {
+    scratch.hits.clear();
+    let box_ray = BoxRay::new(ray.origin, ray.direction);
+    let node = &scene.items[item as usize].node;
+    all_hits(
+        scene,
+        node,
+        ray,
+        &box_ray,
+        RayKind::Shadow,
+        &mut scratch.hits,
+        &mut scratch.prims,
+    );
+    scratch
+        .hits
+        .iter()
+        .filter(|h| h.t >= min_t && h.t < max_t)
+        .min_by(|a, b| a.t.total_cmp(&b.t))
+        .copied()
 }

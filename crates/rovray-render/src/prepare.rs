@@ -4,6 +4,7 @@
 
 use crate::bvh::{Aabb, Bvh};
 use crate::shapes::Primitive;
+use glam::DVec3;
 use rovray_scene::{CsgOp, Interior, Object, ObjectFlags, Scene, Shape, Texture, Transform};
 use std::collections::HashMap;
 use std::sync::Arc;
@@ -50,6 +51,9 @@ pub enum Node {
         /// Each child's world bounds (None: unbounded), to skip children a
         /// ray misses and inside tests of points far from them.
         bounds: Vec<Option<Aabb>>,
+        /// Whether each child's inside lies within its bounds, so that a
+        /// point outside them is known to be outside.
+        boxed: Vec<bool>,
     },
     /// An object with `clipped_by` or `bounded_by`.
     Clipped {
@@ -190,15 +194,28 @@ impl Builder {
         match &o.shape {
             Shape::Csg(csg) => {
                 self.csg_depth += 1;
-                let (children, bounds): (Vec<Node>, Vec<Option<Aabb>>) =
-                    csg.children.iter().filter_map(|c| self.node(c)).unzip();
+                let mut children = Vec::new();
+                let mut bounds = Vec::new();
+                let mut sources = Vec::new();
+                for c in &csg.children {
+                    if let Some((n, b)) = self.node(c) {
+                        children.push(n);
+                        bounds.push(b);
+                        sources.push(c);
+                    }
+                }
                 self.csg_depth -= 1;
-                let total = csg_bounds(csg.op, &bounds);
+                let total = match csg.op {
+                    CsgOp::Intersection => intersection_bounds(&sources, &bounds),
+                    op => csg_bounds(op, &bounds),
+                };
+                let boxed = children.iter().map(|n| self.inside_within_box(n)).collect();
                 Some((
                     Node::Csg {
                         op: csg.op,
                         children,
                         bounds,
+                        boxed,
                     },
                     total,
                 ))
@@ -284,6 +301,21 @@ impl Builder {
         }
     }
 
+    /// Whether the inside of `node` lies within its box: not for discs
+    /// (a half-space) and height fields (inside reaches below the field).
+    fn inside_within_box(&self, node: &Node) -> bool {
+        match node {
+            Node::Leaf(i) => !matches!(
+                self.leaves[*i as usize].prim,
+                Primitive::Disc(_) | Primitive::HeightField(_)
+            ),
+            Node::Csg { children, .. } => children.iter().all(|c| self.inside_within_box(c)),
+            Node::Clipped { inner, clips, .. } => {
+                self.inside_within_box(inner) && clips.iter().all(|c| self.inside_within_box(c))
+            }
+        }
+    }
+
     /// The intersection of the boxes of the non-inverted objects (None if
     /// none of them is bounded).
     fn bound_box(&mut self, objects: &[Object]) -> Option<Aabb> {
@@ -353,23 +385,38 @@ fn volume(b: Aabb) -> f64 {
     d.x * d.y * d.z
 }
 
-/// Bounds of a CSG node from its children's (None when unbounded).
+/// Bounds of a union or merge from its children's (None when unbounded).
 fn csg_bounds(op: CsgOp, children: &[Option<Aabb>]) -> Option<Aabb> {
-    match op {
-        CsgOp::Union | CsgOp::Merge => children.iter().try_fold(None, |acc: Option<Aabb>, b| {
-            let b = (*b)?;
-            Some(Some(match acc {
-                None => b,
-                Some(a) => (a.0.min(b.0), a.1.max(b.1)),
-            }))
-        })?,
-        CsgOp::Intersection => children.iter().flatten().fold(None, |acc, b| {
-            Some(match acc {
-                None => *b,
-                Some(a) => (a.0.max(b.0), a.1.min(b.1)),
-            })
-        }),
+    debug_assert!(op != CsgOp::Intersection);
+    children.iter().try_fold(None, |acc: Option<Aabb>, b| {
+        let b = (*b)?;
+        Some(Some(match acc {
+            None => b,
+            Some(a) => (a.0.min(b.0), a.1.max(b.1)),
+        }))
+    })?
+}
+
+/// Bounds of an intersection as POV-Ray computes them: the common box of
+/// the children, leaving out height fields (their inside reaches below
+/// their box) and narrowing quadrics to the box of the others, last.
+fn intersection_bounds(children: &[&Object], boxes: &[Option<Aabb>]) -> Option<Aabb> {
+    let meet = |acc: Option<Aabb>, b: Aabb| Some(acc.map_or(b, |a: Aabb| (a.0.max(b.0), a.1.min(b.1))));
+    let mut acc: Option<Aabb> = None;
+    for (c, b) in children.iter().zip(boxes) {
+        if let (Some(b), false) = (b, matches!(c.shape, Shape::HeightField(_) | Shape::Quadric { .. })) {
+            acc = meet(acc, *b);
+        }
     }
+    for c in children {
+        if let (Shape::Quadric { coeffs }, false) = (&c.shape, c.flags.inverse) {
+            let around = acc.unwrap_or((DVec3::splat(-1e10), DVec3::splat(1e10)));
+            if let Some(q) = crate::shapes::quadric_clip_bounds(coeffs, around) {
+                acc = meet(acc, q);
+            }
+        }
+    }
+    acc
 }
 
 impl PreparedScene {

@@ -7,7 +7,7 @@
 
 use super::{interior_fade, metallic_tint, Tracer};
 use crate::interior::InteriorStack;
-use crate::intersect::closest_hit;
+use crate::intersect::closest_item_hit;
 use crate::pigment;
 use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
@@ -402,8 +402,26 @@ impl Tracer<'_> {
                 return lc;
             }
         }
+        let level = usize::from(self.depth > 1);
+        if let Some(item) = self.shadow_cache.get(index).and_then(|c| c[level]) {
+            let ray = Ray::new(p, l);
+            let hit = crate::intersect::item_hit(
+                self.prepared,
+                item,
+                &ray,
+                super::MIN_ISECT_DEPTH,
+                limit,
+                &mut self.scratch,
+            );
+            if let Some(h) = hit {
+                let leaf = &self.prepared.leaves[h.leaf as usize];
+                if self.prepared.materials[leaf.material as usize].opaque {
+                    return Rgb::BLACK;
+                }
+            }
+        }
         let fogged = light.media_attenuation && light.media_interaction && !self.scene.fogs.is_empty();
-        self.shadow_filter(p, l, limit, dist, lc, stack, fogged)
+        self.shadow_filter(p, l, limit, dist, lc, stack, fogged, (index, level))
     }
 
     /// The light colour arriving at `p` along the shadow ray towards the
@@ -420,8 +438,10 @@ impl Tracer<'_> {
         lc: Rgb,
         stack: &InteriorStack,
         fogged: bool,
+        cache_slot: (usize, usize),
     ) -> Rgb {
         let prepared = self.prepared;
+        let mut transparent_seen = false;
         let mut colour = lc;
         let mut origin = p;
         let mut remaining = limit;
@@ -430,7 +450,7 @@ impl Tracer<'_> {
         loop {
             let ray = Ray::new(origin, l);
             self.stats.shadow += 1;
-            let Some(hit) = closest_hit(
+            let Some((hit, item)) = closest_item_hit(
                 prepared,
                 &ray,
                 RayKind::Shadow,
@@ -445,8 +465,14 @@ impl Tracer<'_> {
             };
             let mat = &prepared.materials[prepared.leaves[hit.leaf as usize].material as usize];
             if mat.opaque {
+                if !transparent_seen {
+                    if let Some(c) = self.shadow_cache.get_mut(cache_slot.0) {
+                        c[cache_slot.1] = Some(item);
+                    }
+                }
                 return Rgb::BLACK;
             }
+            transparent_seen = true;
             let q = ray.at(hit.t);
             let interior = &prepared.interiors[mat.interior];
             let cos = if interior.caustics != 0.0 {

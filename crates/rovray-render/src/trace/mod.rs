@@ -132,6 +132,10 @@ pub struct Tracer<'a> {
     light_caches: Vec<Vec<Option<Rgb>>>,
     /// Number of intersections being shaded (nesting of `surface_colour`).
     depth: usize,
+    /// POV-Ray's shadow cache: per light, the last object that blocked it
+    /// fully, for shadow rays from first hits and from deeper ones. It is
+    /// tested first, with the general (smaller) minimum distance.
+    shadow_cache: Vec<[Option<u32>; 2]>,
 }
 
 /// 1 − f − t (3.7) or the legacy formula.
@@ -175,6 +179,7 @@ impl<'a> Tracer<'a> {
             area_grid: Vec::new(),
             light_caches: Vec::new(),
             depth: 0,
+            shadow_cache: vec![[None; 2]; scene.lights.len()],
         }
     }
 

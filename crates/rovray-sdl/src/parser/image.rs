@@ -446,6 +446,65 @@ fn apply_filter_transmit(
 #[cfg(test)]
 mod tests {
     use super::requantise_grey;
+    use crate::{parse_text, ParseOptions};
+
+    const INCLUDES: &str = "/usr/share/povray-3.7/include";
+
+    /// The first error's message for a scene with one plane using `pigment`.
+    fn error_of(pigment: &str) -> String {
+        let src = format!("#version 3.7; plane {{ z, 0 pigment {{ {pigment} }} }}");
+        let options = ParseOptions {
+            library_paths: vec![INCLUDES.into()],
+            ..ParseOptions::default()
+        };
+        match parse_text(&src, "t.pov", options).result {
+            Ok(_) => String::new(),
+            Err(d) => d.message,
+        }
+    }
+
+    #[test]
+    fn image_map_errors_are_povrays() {
+        assert!(
+            std::path::Path::new(INCLUDES).join("test.png").is_file(),
+            "povray-includes is needed"
+        );
+        assert_eq!(error_of(r#"image_map { png "test.png" }"#), "");
+        assert_eq!(error_of(r#"image_map { png "nonexist.png" }"#), "Cannot open file.");
+        assert_eq!(
+            error_of(r#"image_map { "test.xyz" }"#),
+            "Could not determine valid image file type from extension."
+        );
+        assert_eq!(
+            error_of(r#"image_map { pot "mtmand.pot" }"#),
+            "File type not supported here."
+        );
+        assert_eq!(
+            error_of(r#"image_map { png "test.png" interpolate 1 }"#),
+            "Invalid interpolate value."
+        );
+        assert_eq!(
+            error_of(r#"image_map { png "test.png" map_type 3 }"#),
+            "Invalid map_type value."
+        );
+        assert_eq!(
+            error_of(r#"image_map { png "Mount1.png" filter 1, 0.5 }"#),
+            "Keyword 'filter' cannot be used with non color-mapped image."
+        );
+        assert_eq!(
+            error_of(r#"image_map { png "test.png" transmit 99, 0.5 }"#),
+            "TRANSMIT color register value out of range."
+        );
+        assert_eq!(
+            error_of(r#"image_map { png "test.png" repeat <0, 1> }"#),
+            "Zero or Negative Image Repeat Vector."
+        );
+        // A PNG read as a GIF is reported as a bad file.
+        assert_eq!(
+            error_of(r#"image_map { gif "test.png" }"#),
+            "Cannot access data in file."
+        );
+    }
 
     #[test]
     fn grey_pngs_lose_a_step_on_some_values() {

@@ -5,6 +5,7 @@
 mod aa;
 mod bvh;
 mod camera;
+mod fractal;
 mod function;
 mod image_map;
 mod interior;
@@ -21,6 +22,7 @@ mod ray;
 mod services;
 mod shapes;
 mod trace;
+mod warps;
 
 pub use aa::Antialias;
 pub use output::{Curve, Encoding, Format};

@@ -35,6 +35,11 @@ impl PatternContext {
         }
     }
 
+    /// Whether the context was made for these settings.
+    pub fn matches(&self, noise_generator: u8, number_of_waves: u32) -> bool {
+        self.noise_generator == noise_generator && self.wave_sources.len() == number_of_waves as usize
+    }
+
     fn generator(&self, p: &Pattern) -> u8 {
         p.noise_generator.unwrap_or(self.noise_generator)
     }
@@ -73,6 +78,18 @@ pub fn warp_point(pattern: &Pattern, p: DVec3) -> DVec3 {
         q = match w {
             Warp::Transform(t) => t.inverse_point(q),
             Warp::Turbulence(t) => q + dturbulence(q, t) * t.amount,
+            Warp::Repeat {
+                axis,
+                width,
+                offset,
+                flip,
+            } => crate::warps::repeat(q, *axis, *width, *offset, *flip),
+            Warp::BlackHole(b) => crate::warps::black_hole(q, b),
+            Warp::Mapping {
+                kind,
+                orientation,
+                dist_exp,
+            } => crate::warps::mapping(q, *kind, *orientation, *dist_exp),
         };
     }
     if let Some(t) = &pattern.turbulence {
@@ -174,7 +191,7 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
         PatternKind::Boxed => clipd(p.x.abs().max(p.y.abs()).max(p.z.abs())),
         PatternKind::Cylindrical => clipd((p.x * p.x + p.z * p.z).sqrt()),
         PatternKind::Planar => clipd(p.y.abs()),
-        PatternKind::Bozo | PatternKind::Bumps => noise(p, gen),
+        PatternKind::Bozo | PatternKind::Spotted | PatternKind::Bumps => noise(p, gen),
         PatternKind::Dents => noise(p, gen).powi(3),
         PatternKind::Wrinkles => {
             let c = |n: f64| if gen > 1 { (2.0 * n - 0.5).clamp(0.0, 1.0) } else { n };
@@ -275,7 +292,28 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
             let t = quilt_cubic(t, *c0, *c1);
             (q.x.abs() + q.y.abs() + q.z.abs()) * t / 3.0
         }
-        PatternKind::Spiral1(_) | PatternKind::Spiral2(_) => 0.0,
+        PatternKind::Spiral1(arms) | PatternKind::Spiral2(arms) => {
+            // A classic turbulence both moves the point (warp_point) and adds here.
+            let turb = pattern
+                .turbulence
+                .as_ref()
+                .map_or(0.0, |t| t.amount.x * turbulence(p, t, gen));
+            let rad = (p.x * p.x + p.y * p.y).sqrt();
+            let phi = if rad == 0.0 {
+                0.0
+            } else if p.x < 0.0 {
+                3.0 * std::f64::consts::FRAC_PI_2 - (p.y / rad).asin()
+            } else {
+                std::f64::consts::FRAC_PI_2 + (p.y / rad).asin()
+            };
+            let s = p.z + rad + *arms as f64 * phi / std::f64::consts::TAU + turb;
+            if matches!(pattern.kind, PatternKind::Spiral1(_)) {
+                s
+            } else {
+                wave(Wave::Triangle, rad) + wave(Wave::Triangle, s)
+            }
+        }
+        PatternKind::Fractal(f) => crate::fractal::value(f, p.x, p.y),
     }
 }
 

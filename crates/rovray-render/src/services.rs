@@ -8,7 +8,7 @@ use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
 use crate::trace::MIN_ISECT_DEPTH;
 use glam::DVec3;
-use rovray_scene::{Function, Object, RenderServices, Scene, Turbulence};
+use rovray_scene::{Function, GlobalSettings, Object, RenderServices, Scene, Turbulence};
 use std::cell::RefCell;
 use std::rc::Rc;
 
@@ -20,8 +20,9 @@ const HUGE_EXTENT: f64 = 1e10;
 /// Parse-time services backed by the renderer's geometry and noise.
 pub struct Services {
     cache: RefCell<Vec<(Rc<Object>, Rc<PreparedScene>)>>,
-    /// Pattern settings for functions called while parsing (POV-Ray's defaults).
-    patterns: crate::pattern::PatternContext,
+    /// Pattern settings for functions called while parsing, made from the
+    /// scene's settings at the time of the call.
+    patterns: RefCell<Rc<crate::pattern::PatternContext>>,
 }
 
 impl Default for Services {
@@ -29,7 +30,10 @@ impl Default for Services {
         let s = rovray_scene::GlobalSettings::default();
         Services {
             cache: RefCell::new(Vec::new()),
-            patterns: crate::pattern::PatternContext::new(s.noise_generator, s.number_of_waves),
+            patterns: RefCell::new(Rc::new(crate::pattern::PatternContext::new(
+                s.noise_generator,
+                s.number_of_waves,
+            ))),
         }
     }
 }
@@ -96,8 +100,19 @@ impl RenderServices for Services {
         crate::function::internal_arity(number)
     }
 
-    fn call_function(&self, function: &Function, args: &[f64]) -> [f64; 5] {
-        crate::function::call(function, args, &self.patterns)
+    fn call_function(&self, function: &Function, args: &[f64], settings: &GlobalSettings) -> [f64; 5] {
+        let current = self.patterns.borrow().clone();
+        let ctx = if current.matches(settings.noise_generator, settings.number_of_waves) {
+            current
+        } else {
+            let fresh = Rc::new(crate::pattern::PatternContext::new(
+                settings.noise_generator,
+                settings.number_of_waves,
+            ));
+            *self.patterns.borrow_mut() = fresh.clone();
+            fresh
+        };
+        crate::function::call(function, args, &ctx)
     }
 
     fn vturbulence(&self, lambda: f64, omega: f64, octaves: u32, point: DVec3) -> DVec3 {

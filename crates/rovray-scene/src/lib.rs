@@ -35,7 +35,9 @@ pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
 };
 pub use object::{BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
-pub use pattern::{BlendMap, Crackle, Pattern, PatternKind, Turbulence, Warp, Wave};
+pub use pattern::{
+    BlackHole, BlendMap, Crackle, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Turbulence, Warp, Wave,
+};
 pub use scene::Scene;
 pub use services::RenderServices;
 pub use settings::GlobalSettings;

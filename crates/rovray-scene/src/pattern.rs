@@ -86,8 +86,10 @@ pub enum PatternKind {
     Cylindrical,
     /// `planar`: around the xz plane.
     Planar,
-    /// `bozo` and `spotted`: noise.
+    /// `bozo`: noise (with its own default colour map).
     Bozo,
+    /// `spotted`: the same noise, grey by default.
+    Spotted,
     /// `bumps` used as a pigment: noise.
     Bumps,
     /// `dents` used as a pigment: noise cubed.
@@ -122,6 +124,8 @@ pub enum PatternKind {
     ImagePattern(std::sync::Arc<crate::ImageMap>),
     /// `bump_map`: heights from an image (normals only).
     BumpMap(std::sync::Arc<crate::ImageMap>),
+    /// `mandel`, `julia`, `magnet`.
+    Fractal(Box<Fractal>),
     /// `spiral1 n`.
     Spiral1(i32),
     /// `spiral2 n`.
@@ -180,6 +184,94 @@ pub enum Warp {
     Transform(Transform),
     /// `warp { turbulence … }`: the point is displaced by vector turbulence.
     Turbulence(Turbulence),
+    /// `warp { repeat … }`: space tiled along one axis.
+    Repeat {
+        /// The axis (0, 1, 2).
+        axis: usize,
+        /// The tile width (single precision, as POV-Ray stores it).
+        width: f32,
+        /// Added per tile.
+        offset: DVec3,
+        /// −1 on flipped axes, +1 elsewhere.
+        flip: DVec3,
+    },
+    /// `warp { black_hole … }`.
+    BlackHole(Box<BlackHole>),
+    /// `warp { cylindrical | spherical | toroidal | planar … }`: space
+    /// mapped onto a surface's coordinates.
+    Mapping {
+        /// Which mapping.
+        kind: MappingWarp,
+        /// `orientation` (unit; <0, 0, 1> by default).
+        orientation: DVec3,
+        /// `dist_exp` (0: distances not used).
+        dist_exp: f64,
+    },
+}
+
+/// The mapping warps.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MappingWarp {
+    /// Around the y axis: (angle, y, distance).
+    Cylindrical,
+    /// Around the origin: (longitude, latitude, distance).
+    Spherical,
+    /// Around a torus in the xz plane with this major radius.
+    Toroidal(f64),
+    /// Onto a plane: (x, y, offset).
+    Planar(f64),
+}
+
+/// A `black_hole` warp.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BlackHole {
+    /// Centre.
+    pub centre: DVec3,
+    /// Radius of influence.
+    pub radius: f64,
+    /// `strength`.
+    pub strength: f64,
+    /// `falloff` (the power).
+    pub falloff: f64,
+    /// `inverse`: points are pulled in instead of pushed out.
+    pub inverse: bool,
+    /// `type` (only 0 warps).
+    pub kind: i32,
+    /// `repeat <v>`: tile sizes, if repeating.
+    pub repeat: Option<DVec3>,
+    /// `turbulence <v>`: random centre offsets per tile (with repeat).
+    pub uncertainty: Option<DVec3>,
+}
+
+/// `mandel`, `julia` and `magnet`: escape-time fractals of the xy plane.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fractal {
+    /// Which fractal.
+    pub kind: FractalKind,
+    /// Iterations before a point counts as inside.
+    pub iterations: u32,
+    /// `exponent` (2 to 33; mandel and julia only).
+    pub exponent: u32,
+    /// `exterior` type and factor.
+    pub exterior: (u8, f64),
+    /// `interior` type and factor.
+    pub interior: (u8, f64),
+}
+
+/// The fractal families.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FractalKind {
+    /// `mandel`: z starts at the point, c is the point.
+    Mandel,
+    /// `julia <c>`: z starts at the point.
+    Julia([f64; 2]),
+    /// `magnet 1|2 mandel` or `magnet 1|2 julia <c>`.
+    Magnet {
+        /// Type 2 (else 1).
+        second: bool,
+        /// The julia parameter, or None for the mandel form.
+        julia: Option<[f64; 2]>,
+    },
 }
 
 /// A pattern with its modifiers.

@@ -19,8 +19,9 @@ pub trait RenderServices {
     fn inside(&self, object: &Rc<Object>, point: DVec3) -> bool;
     /// Number of parameters of POV-Ray's internal function `number`, if it exists.
     fn internal_arity(&self, number: u32) -> Option<usize>;
-    /// Calls a function (float functions return their value in slot 0).
-    fn call_function(&self, function: &crate::Function, args: &[f64]) -> [f64; 5];
+    /// Calls a function (float functions return their value in slot 0),
+    /// with the scene's global settings so far (its noise generator).
+    fn call_function(&self, function: &crate::Function, args: &[f64], settings: &crate::GlobalSettings) -> [f64; 5];
     /// POV-Ray's vector turbulence at `point`.
     fn vturbulence(&self, lambda: f64, omega: f64, octaves: u32, point: DVec3) -> DVec3;
 }

@@ -5,8 +5,8 @@
 //! user of the image does with the values differs.
 //!
 //! PNG and GIF are decoded with the `png` and `gif` crates directly (the
-//! `image` crate would expand palettes); TGA, BMP, PPM and PGM go through
-//! `image`.
+//! `image` crate would expand palettes); TGA, BMP, JPEG, PPM and PGM go
+//! through `image`.
 
 use std::io::Cursor;
 
@@ -182,6 +182,7 @@ pub fn decode(kind: FileType, bytes: &[u8]) -> Result<RawImage, String> {
         FileType::Gif | FileType::Pot => decode_gif(bytes),
         FileType::Tga => decode_with_image(bytes, image::ImageFormat::Tga, FileGamma::DefaultSrgb),
         FileType::Bmp => decode_with_image(bytes, image::ImageFormat::Bmp, FileGamma::DefaultSrgb),
+        FileType::Jpeg => decode_with_image(bytes, image::ImageFormat::Jpeg, FileGamma::DefaultSrgb),
         FileType::Ppm | FileType::Pgm => decode_with_image(bytes, image::ImageFormat::Pnm, FileGamma::Raw),
         other => Err(format!("{} image files are not supported yet", other.keyword())),
     }

@@ -342,7 +342,7 @@ impl Parser {
             args.push(self.parse_float()?);
         }
         self.expect(Punct::RParen)?;
-        let r = services.0.call_function(f, &args);
+        let r = services.0.call_function(f, &args, &self.settings_so_far());
         Ok(match f.result_size() {
             1 => Num::float(r[0]),
             3 => Num::vec3(r[0], r[1], r[2]),

@@ -87,13 +87,15 @@ impl Parser {
         let (w, h) = (w as usize, h as usize);
         let pigment = f.result_size() == 5;
         let mut heights = vec![0u16; w * h];
+        let settings = self.settings_so_far();
         for row in 0..h {
             for col in 0..w {
                 let p = [col as f64 / (w - 1) as f64, row as f64 / (h - 1) as f64, 0.0];
-                let r = services.0.call_function(&f, &p);
+                let r = services.0.call_function(&f, &p, &settings);
                 heights[(h - 1 - row) * w + col] = if pigment {
-                    // Stored as a 16-bit colour image, then greyed in double.
-                    let c16 = |v: f64| to_u16(v as f32) as f64 / 65535.0;
+                    // Stored as a 16-bit colour image, read back as float
+                    // channels, then greyed in double.
+                    let c16 = |v: f64| (to_u16(v as f32) as f32 / 65535.0f32) as f64;
                     grey_height(c16(r[0]), c16(r[1]), c16(r[2]))
                 } else {
                     to_u16(r[0] as f32)
@@ -183,7 +185,7 @@ mod tests {
 
     #[test]
     fn pigment_heights_are_greys_in_double() {
-        let c16 = |v: f32| to_u16(v) as f64 / 65535.0;
+        let c16 = |v: f32| (to_u16(v) as f32 / 65535.0f32) as f64;
         let h = |r: f32, g: f32, b: f32| grey_height(c16(r), c16(g), c16(b));
         assert_eq!(h(0.5, 0.25, 1.0), 26852);
         assert_eq!(h(1.0, 0.0, 0.0), 19463);
@@ -191,6 +193,8 @@ mod tests {
         assert_eq!(h(0.0, 0.0, 1.0), 7470);
         assert_eq!(h(1.0, 1.0, 1.0), 65534);
         assert_eq!(h(1.5, 1.5, 1.5), 32766);
+        // The float channel rounds up here, so nothing is lost.
+        assert_eq!(h(0.749925, 0.749925, 0.749925), 49146);
     }
 
     #[test]

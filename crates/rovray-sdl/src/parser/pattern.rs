@@ -8,7 +8,9 @@ use crate::diagnostic::Diagnostic;
 use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use rovray_scene::glam::DVec3;
-use rovray_scene::{Crackle, Pattern, PatternKind, Turbulence as Turb, Wave};
+use rovray_scene::{
+    BlackHole, Crackle, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Turbulence as Turb, Warp as W, Wave,
+};
 
 /// Keywords that name a pattern.
 pub(super) fn is_pattern_keyword(k: Keyword) -> bool {
@@ -122,7 +124,8 @@ impl Parser {
             Boxed => PatternKind::Boxed,
             Cylindrical => PatternKind::Cylindrical,
             Planar => PatternKind::Planar,
-            Bozo | Spotted => PatternKind::Bozo,
+            Bozo => PatternKind::Bozo,
+            Spotted => PatternKind::Spotted,
             Bumps => PatternKind::Bumps,
             Dents => PatternKind::Dents,
             Wrinkles => PatternKind::Wrinkles,
@@ -146,6 +149,32 @@ impl Parser {
             BumpMap => PatternKind::BumpMap(std::sync::Arc::new(
                 self.parse_image_block(t, super::image::ImageUse::Values)?.0,
             )),
+            Spiral1 => PatternKind::Spiral1(self.parse_float()? as i16 as i32),
+            Spiral2 => PatternKind::Spiral2(self.parse_float()? as i16 as i32),
+            Mandel => PatternKind::Fractal(std::boxed::Box::new(self.fractal(FractalKind::Mandel)?)),
+            Julia => {
+                let c = self.parse_uv()?;
+                self.opt_comma()?;
+                PatternKind::Fractal(std::boxed::Box::new(self.fractal(FractalKind::Julia(c))?))
+            }
+            Magnet => {
+                let n = self.parse_float()? as i64;
+                if n != 1 && n != 2 {
+                    return self.err(t.span, "Invalid magnet-mandel/julia pattern type found.");
+                }
+                let m = self.next()?;
+                let julia = match m.keyword() {
+                    Some(Mandel) => None,
+                    Some(Julia) => {
+                        let c = self.parse_uv()?;
+                        self.opt_comma()?;
+                        Some(c)
+                    }
+                    _ => return self.expected("'mandel' or 'julia'", m),
+                };
+                let kind = FractalKind::Magnet { second: n == 2, julia };
+                PatternKind::Fractal(std::boxed::Box::new(self.fractal(kind)?))
+            }
             PigmentPattern => {
                 self.expect_open("pigment_pattern")?;
                 let base = self.defaults.pigment.clone();
@@ -231,7 +260,70 @@ impl Parser {
                     *c1 = v;
                 }
             }
+            Exponent | Interior | Exterior => {
+                let PatternKind::Fractal(f) = &mut p.kind else {
+                    return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str())));
+                };
+                self.fractal_modifier(k, t, f)?;
+            }
             _ => return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str()))),
+        }
+        Ok(())
+    }
+
+    /// A `<u, v>` pair (a vector's first two components).
+    fn parse_uv(&mut self) -> PResult<[f64; 2]> {
+        let v = self.parse_vector()?;
+        Ok([v.x, v.y])
+    }
+
+    /// The iteration count of a fractal pattern, with the defaults.
+    fn fractal(&mut self, kind: FractalKind) -> PResult<Fractal> {
+        let iterations = self.parse_float()? as i64;
+        Ok(Fractal {
+            kind,
+            iterations: iterations.max(0) as u32,
+            exponent: 2,
+            exterior: (1, 1.0),
+            interior: (0, 1.0),
+        })
+    }
+
+    /// `exponent`, `exterior T, F` and `interior T, F` of a fractal.
+    fn fractal_modifier(&mut self, k: Keyword, t: Tok, f: &mut Fractal) -> PResult<()> {
+        match k {
+            Keyword::Exponent => {
+                if matches!(f.kind, FractalKind::Magnet { .. }) {
+                    return self.err(t.span, "exponent only in mandel or julia");
+                }
+                let e = self.parse_float()? as i64;
+                f.exponent = if (2..=33).contains(&e) {
+                    e as u32
+                } else {
+                    self.warn(t.span, "Invalid exponent. Using default exponent 2.");
+                    2
+                };
+            }
+            _ => {
+                let ty = self.parse_float()? as i64;
+                let max = if k == Keyword::Exterior { 8 } else { 6 };
+                if !(0..=max).contains(&ty) {
+                    return self.err(
+                        t.span,
+                        format!("Invalid fractal {} type. Valid types are 0 to {max}.", k.as_str()),
+                    );
+                }
+                self.opt_comma()?;
+                let factor = self.parse_float()?;
+                if k == Keyword::Exterior {
+                    if (ty == 7 && factor < 1.0) || (ty == 8 && factor < 0.0) {
+                        return self.err(t.span, "An exterior factor below 1 divides by zero here.");
+                    }
+                    f.exterior = (ty as u8, factor);
+                } else {
+                    f.interior = (ty as u8, factor);
+                }
+            }
         }
         Ok(())
     }
@@ -269,11 +361,54 @@ impl Parser {
                         }
                     }
                 }
-                rovray_scene::Warp::Turbulence(turb)
+                W::Turbulence(turb)
             }
-            Some(k @ (Repeat | BlackHole | Cylindrical | Spherical | Toroidal | Planar)) => {
-                self.skip_balanced()?;
-                return Err(self.diag(Diagnostic::unsupported(t.span, &format!("warp {{ {} }}", k.as_str()))));
+            Some(Repeat) => self.repeat_warp(t)?,
+            Some(BlackHole) => self.black_hole_warp(t)?,
+            Some(k @ (Cylindrical | Spherical | Toroidal)) => {
+                let mut kind = match k {
+                    Cylindrical => MappingWarp::Cylindrical,
+                    Spherical => MappingWarp::Spherical,
+                    _ => MappingWarp::Toroidal(1.0),
+                };
+                let (mut orientation, mut dist_exp) = (DVec3::Z, 0.0);
+                loop {
+                    let m = self.next()?;
+                    match m.keyword() {
+                        Some(Orientation) => orientation = self.parse_vector()?.normalize_or_zero(),
+                        Some(DistExp) => dist_exp = self.parse_float()?,
+                        Some(MajorRadius) if matches!(kind, MappingWarp::Toroidal(_)) => {
+                            kind = MappingWarp::Toroidal(self.parse_float()?)
+                        }
+                        _ => {
+                            self.unget(m);
+                            break;
+                        }
+                    }
+                }
+                W::Mapping {
+                    kind,
+                    orientation,
+                    dist_exp,
+                }
+            }
+            Some(Planar) => {
+                let next = self.peek()?;
+                let mut orientation = DVec3::Z;
+                if !next.is(Punct::RBrace) {
+                    orientation = self.parse_vector()?.normalize_or_zero();
+                    self.opt_comma()?;
+                }
+                let offset = if self.peek()?.is(Punct::RBrace) {
+                    0.0
+                } else {
+                    self.parse_float()?
+                };
+                W::Mapping {
+                    kind: MappingWarp::Planar(offset),
+                    orientation,
+                    dist_exp: 0.0,
+                }
             }
             _ if t.is(Punct::RBrace) => return self.err(kw.span, "Empty warp statement."),
             _ => return self.no_matching("warp", t),
@@ -283,5 +418,98 @@ impl Parser {
             return self.no_matching("warp", close);
         }
         Ok(warp)
+    }
+
+    /// `repeat V [offset O] [flip F]` (keyword read).
+    fn repeat_warp(&mut self, kw: Tok) -> PResult<W> {
+        let v = self.parse_vector()?;
+        let axes: Vec<usize> = (0..3).filter(|&i| v[i] != 0.0).collect();
+        let axis = match axes.as_slice() {
+            [a] => *a,
+            [] => return self.err(kw.span, "No axis specified in repeat."),
+            _ => return self.err(kw.span, "Can only repeat along 1 axis."),
+        };
+        let (mut offset, mut flip) = (DVec3::ZERO, DVec3::ONE);
+        loop {
+            let m = self.next()?;
+            match m.keyword() {
+                Some(Keyword::Offset) => offset = self.parse_vector()?,
+                Some(Keyword::Flip) => {
+                    let f = self.parse_vector()?;
+                    flip = DVec3::from_array(f.to_array().map(|c| if c != 0.0 { -1.0 } else { 1.0 }));
+                }
+                _ => {
+                    self.unget(m);
+                    break;
+                }
+            }
+        }
+        Ok(W::Repeat {
+            axis,
+            width: v[axis] as f32,
+            offset,
+            flip,
+        })
+    }
+
+    /// `black_hole <centre>, radius` and its settings (keyword read).
+    fn black_hole_warp(&mut self, _kw: Tok) -> PResult<W> {
+        let centre = self.parse_vector()?;
+        self.opt_comma()?;
+        let radius = self.parse_float()?;
+        let mut b = BlackHole {
+            centre,
+            radius,
+            strength: 1.0,
+            falloff: 2.0,
+            inverse: false,
+            kind: 0,
+            repeat: None,
+            uncertainty: None,
+        };
+        loop {
+            let m = self.next()?;
+            match m.keyword() {
+                Some(Keyword::Strength) => b.strength = self.parse_float()?,
+                Some(Keyword::Falloff) => b.falloff = self.parse_float()?,
+                Some(Keyword::Inverse) => b.inverse = true,
+                Some(Keyword::Type) => b.kind = self.parse_float()? as i32,
+                Some(Keyword::Repeat) => {
+                    b.repeat = Some(self.parse_vector()?);
+                    self.check_black_hole(m, &mut b);
+                }
+                Some(Keyword::Turbulence) => {
+                    b.uncertainty = Some(self.parse_vector()?);
+                    self.check_black_hole(m, &mut b);
+                }
+                _ => {
+                    self.unget(m);
+                    break;
+                }
+            }
+        }
+        Ok(W::BlackHole(std::boxed::Box::new(b)))
+    }
+
+    /// POV-Ray's repeat sanity check of a black hole, run after each
+    /// `repeat` and `turbulence`: the tiles must hold the hole.
+    fn check_black_hole(&mut self, at: Tok, b: &mut BlackHole) {
+        let Some(mut r) = b.repeat else { return };
+        let u = b.uncertainty.unwrap_or(DVec3::ZERO);
+        for i in 0..3 {
+            if r[i] > 0.0 {
+                if b.centre[i] < b.radius {
+                    b.centre[i] = b.radius;
+                }
+                if r[i] < b.centre[i] + b.radius + u[i] {
+                    r[i] = b.centre[i] + b.radius + u[i];
+                    self.warn(at.span, "Black Hole repeat vector too small; increasing it.");
+                }
+                if r[i] < 1e-10 {
+                    r[i] = 0.0;
+                }
+            }
+        }
+        b.repeat = Some(r);
     }
 }

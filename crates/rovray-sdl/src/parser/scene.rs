@@ -42,8 +42,7 @@ impl Parser {
         }
         let mut scene = std::mem::take(&mut self.scene);
         scene.version = self.version;
-        let legacy_noise = !self.version.has(rovray_scene::Behaviour::NoiseGenerator2);
-        scene.settings.noise_generator = self.noise_generator.unwrap_or(if legacy_noise { 1 } else { 2 });
+        scene.settings.noise_generator = self.effective_noise_generator();
         if scene.objects.is_empty() && scene.lights.is_empty() && self.unsupported.is_empty() {
             self.warn(rovray_scene::Span::default(), "No objects in scene.");
         }
@@ -224,6 +223,20 @@ impl Parser {
             }
             _ => return self.expected("'RValue to declare'", t),
         })
+    }
+
+    /// The noise generator in effect: `global_settings`' if given, else the
+    /// version's default.
+    pub(super) fn effective_noise_generator(&self) -> u8 {
+        let legacy_noise = !self.version.has(rovray_scene::Behaviour::NoiseGenerator2);
+        self.noise_generator.unwrap_or(if legacy_noise { 1 } else { 2 })
+    }
+
+    /// The global settings so far, for functions called while parsing.
+    pub(super) fn settings_so_far(&self) -> rovray_scene::GlobalSettings {
+        let mut s = self.scene.settings.clone();
+        s.noise_generator = self.effective_noise_generator();
+        s
     }
 
     /// Consumes `[( … )] [{ … }]` after an unsupported value keyword and

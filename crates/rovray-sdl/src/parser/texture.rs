@@ -101,6 +101,13 @@ fn default_colour_map(kind: &PatternKind) -> BlendMap<Rgbft> {
             (0.666, c(1.0, 0.0, 1.0)),
             (1.0, c(0.0, 1.0, 1.0)),
         ],
+        PatternKind::Fractal(f) if f.kind == rovray_scene::FractalKind::Mandel && f.exponent == 2 => vec![
+            (0.001, c(0.0, 0.0, 0.0)),
+            (0.001, c(0.0, 1.0, 1.0)),
+            (0.012, c(1.0, 1.0, 0.0)),
+            (0.015, c(1.0, 0.0, 1.0)),
+            (0.1, c(0.0, 1.0, 1.0)),
+        ],
         _ => vec![(0.0, c(0.0, 0.0, 0.0)), (1.0, c(1.0, 1.0, 1.0))],
     };
     BlendMap { entries }

@@ -4,9 +4,10 @@
 //! back and normalised.
 
 use crate::noise::{dnoise, noise};
-use crate::pattern::{cycloidal, quilt_cubic, raw, shape, warp_point, PatternContext};
+use crate::pattern::{cycloidal, quilt_cubic, raw, shaped, warp_point, PatternContext};
+use crate::pigment::search_f64;
 use glam::DVec3;
-use rovray_scene::{Normal, PatternKind, Warp};
+use rovray_scene::{BlendMap, Normal, NormalMap, PatternKind, Warp};
 
 /// The four sample directions of the gradient estimate.
 const PYRAMID: [DVec3; 4] = [
@@ -34,6 +35,14 @@ pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVe
     let q = warp_point(pattern, p);
     let a = normal.amount as f64;
     let gen = pattern.noise_generator.unwrap_or(ctx.noise_generator);
+    let slopes = match &normal.map {
+        Some(NormalMap::Normals(map)) => {
+            np = blend_normals(ctx, normal, map, q, np);
+            return unwarp(pattern, np);
+        }
+        Some(NormalMap::Slopes(map)) => Some(map),
+        None => None,
+    };
     match &pattern.kind {
         PatternKind::Bumps => np += dnoise(q) * a,
         PatternKind::BumpMap(m) => np = crate::image_map::bump(m, q, np, a),
@@ -75,19 +84,65 @@ pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVe
         }
         _ => {
             let delta = normal.accuracy as f64;
-            let k = -5.0 * a * 0.02 / delta;
+            let k = (a * -5.0) * (0.02 / delta);
             for dir in PYRAMID {
-                let v = shape(pattern, raw(ctx, pattern, q + dir * delta)) as f64;
-                np += dir * (v * k);
+                let v = shaped(pattern, raw(ctx, pattern, q + dir * delta));
+                let h = slopes.map_or(v, |m| slope_height(m, v));
+                np += dir * (h * k);
             }
         }
     }
+    unwarp(pattern, np)
+}
+
+/// The normal carried back from pattern space and normalised.
+fn unwarp(pattern: &rovray_scene::Pattern, mut np: DVec3) -> DVec3 {
     for w in pattern.warps.iter().rev() {
         if let Warp::Transform(t) = w {
             np = t.normal(np);
         }
     }
     np.normalize()
+}
+
+/// `normal_map`: the two entries around the pattern value perturb the
+/// normal at the pattern point `q`, mixed linearly; `average` mixes all
+/// entries by their weights.
+fn blend_normals(ctx: &PatternContext, normal: &Normal, map: &BlendMap<Normal>, q: DVec3, np: DVec3) -> DVec3 {
+    let pattern = &normal.pattern;
+    if pattern.kind == PatternKind::Average {
+        let mut sum = DVec3::ZERO;
+        let mut total = 0.0f32;
+        for (w, child) in &map.entries {
+            sum += perturb(ctx, child, q, np) * *w as f64;
+            total += *w;
+        }
+        return sum * (1.0 / total as f64);
+    }
+    let v = shaped(pattern, raw(ctx, pattern, q));
+    let (prev, cur, t) = search_f64(map, v);
+    let n_cur = perturb(ctx, &map.entries[cur].1, q, np);
+    if prev == cur {
+        return n_cur;
+    }
+    let n_prev = perturb(ctx, &map.entries[prev].1, q, np);
+    n_prev * (1.0 - t) + n_cur * t
+}
+
+/// `slope_map`: a pattern value turned into a height by the Hermite
+/// curve through the entries' heights and slopes (slopes not scaled by
+/// the interval).
+fn slope_height(map: &BlendMap<[f64; 2]>, v: f64) -> f64 {
+    let (prev, cur, t) = search_f64(map, v);
+    let [h2, s2] = map.entries[cur].1;
+    if prev == cur {
+        return h2;
+    }
+    let [h1, s1] = map.entries[prev].1;
+    let mut r = t * t * t * (s1 + s2 + 2.0 * (h1 - h2));
+    r += -t * t * (2.0 * s1 + s2 + 3.0 * (h1 - h2));
+    r += t * s1 + h1;
+    r
 }
 
 /// [`perturb`] for a layer inside texture maps: the normal is carried into

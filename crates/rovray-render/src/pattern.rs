@@ -6,6 +6,7 @@
 use crate::noise::{dnoise, dturbulence, hash3d, lcg, noise, random_table, turbulence};
 use glam::DVec3;
 use rovray_scene::{Crackle, Pattern, PatternKind, Warp, Wave};
+use std::cell::Cell;
 
 const EPS: f64 = 1e-10;
 
@@ -100,8 +101,14 @@ pub fn warp_point(pattern: &Pattern, p: DVec3) -> DVec3 {
     q
 }
 
-/// Frequency, phase and wave applied to a raw value.
+/// Frequency, phase and wave applied to a raw value, in single precision
+/// as colour maps use it.
 pub fn shape(pattern: &Pattern, raw: f64) -> f32 {
+    shaped(pattern, raw) as f32
+}
+
+/// Frequency, phase and wave applied to a raw value.
+pub fn shaped(pattern: &Pattern, raw: f64) -> f64 {
     let mut v = raw;
     if pattern.frequency != 0.0 {
         v = (v * pattern.frequency as f64 + pattern.phase as f64) % 1.00001;
@@ -109,7 +116,7 @@ pub fn shape(pattern: &Pattern, raw: f64) -> f32 {
     if v < 0.0 {
         v -= v.floor();
     }
-    wave(pattern.wave, v) as f32
+    wave(pattern.wave, v)
 }
 
 fn wave(w: Wave, v: f64) -> f64 {
@@ -135,6 +142,50 @@ fn wave(w: Wave, v: f64) -> f64 {
 pub fn value(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> (f32, DVec3) {
     let q = warp_point(pattern, p);
     (shape(pattern, raw(ctx, pattern, q)), q)
+}
+
+thread_local! {
+    /// The shaded surface's normal (perturbed, facing the viewer) and world
+    /// point, for `slope`; None outside surface shading.
+    static SURFACE: Cell<Option<(DVec3, DVec3)>> = const { Cell::new(None) };
+}
+
+/// Sets (or clears) the surface that `slope` patterns read while a layer's
+/// pigment is evaluated, as POV-Ray hands patterns the intersection.
+pub fn set_surface(surface: Option<(DVec3, DVec3)>) {
+    SURFACE.with(|s| s.set(surface));
+}
+
+/// `slope`: 0 without a surface.
+fn slope(sl: &rovray_scene::Slope, p: DVec3) -> f64 {
+    let Some((n, point)) = SURFACE.with(|s| s.get()) else {
+        return 0.0;
+    };
+    let wrap = |v: f64| if v < 0.0 { 1.0 + v % 1.0 } else { v % 1.0 };
+    let dir = if sl.point_at {
+        (sl.direction - point).normalize_or_zero()
+    } else {
+        sl.direction
+    };
+    let mut s = n.dot(dir).clamp(-1.0, 1.0);
+    s = s.asin() / std::f64::consts::PI * 2.0;
+    s = (s + 1.0) * 0.5;
+    if sl.range.1 != 0.0 {
+        s = (s - sl.range.0) / sl.range.1;
+    }
+    let Some((a, (lo, width))) = sl.altitude else {
+        return if s == 1.0 { 1.0 - EPS } else { wrap(s) };
+    };
+    let mut h = p.dot(a);
+    if width != 0.0 {
+        h = (h - lo) / width;
+    }
+    let w = sl.weights.0 * s + sl.weights.1 * h;
+    if w - 1.0 < EPS && w >= 1.0 {
+        w - EPS
+    } else {
+        wrap(w)
+    }
 }
 
 /// The raw pattern function at pattern-space point `p`.
@@ -314,6 +365,7 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
             }
         }
         PatternKind::Fractal(f) => crate::fractal::value(f, p.x, p.y),
+        PatternKind::Slope(sl) => slope(sl, p),
     }
 }
 

@@ -53,24 +53,41 @@ fn average<T>(map: &BlendMap<T>, colour: impl Fn(&T) -> Rgbft) -> Rgbft {
 /// entry alone applies) and the blend fraction, as POV-Ray searches maps:
 /// entries in written order.
 pub fn search<T>(map: &BlendMap<T>, v: f32) -> (usize, usize, f32) {
-    let e = &map.entries;
-    let last = e.len().saturating_sub(1);
-    if e.is_empty() || v >= e[last].0 {
-        return (last, last, 0.0);
-    }
-    let mut prev = 0;
-    let mut cur = 0;
-    while cur < e.len() && v > e[cur].0 {
-        prev = cur;
-        cur += 1;
-    }
-    if v == e[cur].0 {
-        prev = cur;
-    }
+    let (prev, cur) = bracket(map, v as f64);
     if prev == cur {
         return (cur, cur, 0.0);
     }
+    let e = &map.entries;
     (prev, cur, (v - e[prev].0) / (e[cur].0 - e[prev].0))
+}
+
+/// [`search`] in double precision (normal and slope maps).
+pub fn search_f64<T>(map: &BlendMap<T>, v: f64) -> (usize, usize, f64) {
+    let (prev, cur) = bracket(map, v);
+    if prev == cur {
+        return (cur, cur, 0.0);
+    }
+    let e = &map.entries;
+    (prev, cur, (v - e[prev].0 as f64) / (e[cur].0 as f64 - e[prev].0 as f64))
+}
+
+/// The two entries around `v` (the same one twice when it alone applies).
+fn bracket<T>(map: &BlendMap<T>, v: f64) -> (usize, usize) {
+    let e = &map.entries;
+    let last = e.len().saturating_sub(1);
+    if e.is_empty() || v >= e[last].0 as f64 {
+        return (last, last);
+    }
+    let mut prev = 0;
+    let mut cur = 0;
+    while cur < e.len() && v > e[cur].0 as f64 {
+        prev = cur;
+        cur += 1;
+    }
+    if v == e[cur].0 as f64 {
+        prev = cur;
+    }
+    (prev, cur)
 }
 
 /// Map lookup with a linear blend of the five channels.

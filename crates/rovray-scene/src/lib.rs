@@ -36,13 +36,14 @@ pub use mesh::{
 };
 pub use object::{BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
 pub use pattern::{
-    BlackHole, BlendMap, Crackle, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Turbulence, Warp, Wave,
+    BlackHole, BlendMap, Crackle, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Slope, Turbulence, Warp,
+    Wave,
 };
 pub use scene::Scene;
 pub use services::RenderServices;
 pub use settings::GlobalSettings;
 pub use span::{FileId, Span};
-pub use texture::{Finish, Interior, Layer, Normal, Pigment, Texture, TextureMap};
+pub use texture::{Finish, Interior, Layer, Normal, NormalMap, Pigment, Texture, TextureMap};
 pub use transform::Transform;
 pub use version::{Behaviour, LanguageVersion, IMPLICIT_EFFECTIVE_VERSION};
 

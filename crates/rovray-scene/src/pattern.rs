@@ -126,6 +126,9 @@ pub enum PatternKind {
     BumpMap(std::sync::Arc<crate::ImageMap>),
     /// `mandel`, `julia`, `magnet`.
     Fractal(Box<Fractal>),
+    /// `slope`: the surface normal's angle to a direction, optionally
+    /// mixed with the altitude along another.
+    Slope(Box<Slope>),
     /// `spiral1 n`.
     Spiral1(i32),
     /// `spiral2 n`.
@@ -241,6 +244,21 @@ pub struct BlackHole {
     pub repeat: Option<DVec3>,
     /// `turbulence <v>`: random centre offsets per tile (with repeat).
     pub uncertainty: Option<DVec3>,
+}
+
+/// The settings of a `slope` pattern.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Slope {
+    /// The direction (unit), or the point looked at with `point_at`.
+    pub direction: DVec3,
+    /// `point_at`: the direction runs from the surface point to `direction`.
+    pub point_at: bool,
+    /// The slope range's start and width (width 0: no remapping).
+    pub range: (f64, f64),
+    /// The altitude direction (unit) and its range, if any.
+    pub altitude: Option<(DVec3, (f64, f64))>,
+    /// Weights of the slope and altitude terms (summing to 1).
+    pub weights: (f64, f64),
 }
 
 /// `mandel`, `julia` and `magnet`: escape-time fractals of the xy plane.

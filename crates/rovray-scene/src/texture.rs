@@ -70,6 +70,19 @@ pub struct Normal {
     pub accuracy: f32,
     /// `no_bump_scale`.
     pub no_bump_scale: bool,
+    /// `normal_map` (or a normal list) or `slope_map`.
+    pub map: Option<NormalMap>,
+}
+
+/// The map of a normal pattern.
+#[derive(Clone, Debug, PartialEq)]
+pub enum NormalMap {
+    /// `normal_map` or `checker normal {…}, normal {…}`: whole normals
+    /// blended by the pattern value.
+    Normals(BlendMap<Normal>),
+    /// `slope_map`: the pattern value reshaped by heights and slopes
+    /// (`<height, slope>` per entry).
+    Slopes(BlendMap<[f64; 2]>),
 }
 
 impl Normal {

@@ -347,7 +347,9 @@ impl<'a> Tracer<'a> {
                 t: sum.t / total,
             }
         } else {
+            crate::pattern::set_surface(Some((at.normal, at.point)));
             let (v, q) = crate::pattern::value(patterns, &map.pattern, q);
+            crate::pattern::set_surface(None);
             let (prev, cur, f) = pigment::search(&map.entries, v);
             let c = self.texture_colour(&entries[cur].1, q, warps, at);
             if prev == cur {
@@ -389,6 +391,8 @@ impl<'a> Tracer<'a> {
         let mut top_finish: Option<&Finish> = None;
         let mut top_normal = n;
         let mut light_cache = std::mem::take(&mut self.light_caches[self.depth - 1]);
+        // The normal `slope` sees: the last perturbed one (POV-Ray's PNormal).
+        let mut surface_normal = n;
         for (i, layer) in texture.layers.iter().rev().enumerate().take(MAX_LAYERS) {
             if trans <= settings.adc_bailout {
                 break;
@@ -397,12 +401,17 @@ impl<'a> Tracer<'a> {
                 Some(bumps) => normal::perturb_warped(&prepared.patterns, bumps, q, n, warps),
                 None => n,
             };
+            if layer.normal.is_some() {
+                surface_normal = nl;
+            }
             if top_finish.is_none() {
                 top_finish = Some(&layer.finish);
                 top_normal = nl;
             }
             let cos_i = -d.dot(nl);
+            crate::pattern::set_surface(Some((surface_normal, p)));
             let c = pigment::evaluate(&prepared.patterns, &layer.pigment, q);
+            crate::pattern::set_surface(None);
             let f = &layer.finish;
             let w = weight * trans;
             let (amount, r_weight) = self.reflectivity(f, cos_i, c.rgb(), mat.interior, stack, w);

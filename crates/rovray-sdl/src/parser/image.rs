@@ -154,6 +154,7 @@ impl Parser {
                 | FileType::Pot
                 | FileType::Tga
                 | FileType::Bmp
+                | FileType::Jpeg
                 | FileType::Ppm
                 | FileType::Pgm
         ) {

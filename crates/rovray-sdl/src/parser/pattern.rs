@@ -149,6 +149,7 @@ impl Parser {
             BumpMap => PatternKind::BumpMap(std::sync::Arc::new(
                 self.parse_image_block(t, super::image::ImageUse::Values)?.0,
             )),
+            Slope => PatternKind::Slope(std::boxed::Box::new(self.slope_pattern(t)?)),
             Spiral1 => PatternKind::Spiral1(self.parse_float()? as i16 as i32),
             Spiral2 => PatternKind::Spiral2(self.parse_float()? as i16 as i32),
             Mandel => PatternKind::Fractal(std::boxed::Box::new(self.fractal(FractalKind::Mandel)?)),
@@ -269,6 +270,80 @@ impl Parser {
             _ => return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str()))),
         }
         Ok(())
+    }
+
+    /// `slope <v>` or `slope { [point_at] <v> [lo [, hi]] [altitude <a> [lo [, hi]]] }`.
+    fn slope_pattern(&mut self, kw: Tok) -> PResult<rovray_scene::Slope> {
+        if !self.accept(Punct::LBrace)? {
+            let v = self.parse_vector()?;
+            return self.finish_slope(kw, v, false, (0.0, 0.0), None);
+        }
+        let point_at = self.accept_kw(Keyword::PointAt)?.is_some();
+        let v = self.parse_vector()?;
+        let range = self.slope_range(kw, "Zero slope range, ignoring.")?;
+        let mut altitude = None;
+        while let Some(t) = self.accept_kw(Keyword::Altitude)? {
+            if point_at {
+                return self.err(t.span, "Keyword 'altitude' cannot be used with 'point_at'.");
+            }
+            let a = self.parse_vector()?;
+            altitude = Some((a, self.slope_range(t, "Zero gradient range, ignoring.")?));
+        }
+        self.expect(Punct::RBrace)?;
+        self.finish_slope(kw, v, point_at, range, altitude)
+    }
+
+    /// The optional `[,] lo [,] hi` of a slope or altitude, stored as
+    /// (lo, hi − lo); equal non-zero ends are dropped with a warning.
+    fn slope_range(&mut self, at: Tok, zero: &str) -> PResult<(f64, f64)> {
+        let mut ends = [0.0; 2];
+        for e in &mut ends {
+            self.opt_comma()?;
+            let next = self.peek()?;
+            if self.starts_expression(next) && !next.is_kw(Keyword::Altitude) {
+                *e = self.parse_float()?;
+            }
+        }
+        let [lo, hi] = ends;
+        if hi != 0.0 && hi == lo {
+            self.warn(at.span, zero);
+            return Ok((0.0, 0.0));
+        }
+        Ok((lo, hi - lo))
+    }
+
+    fn finish_slope(
+        &mut self,
+        kw: Tok,
+        v: DVec3,
+        point_at: bool,
+        range: (f64, f64),
+        altitude: Option<(DVec3, (f64, f64))>,
+    ) -> PResult<rovray_scene::Slope> {
+        let unit = |a: DVec3| if a.length() > 0.0 { a / a.length() } else { a };
+        if point_at {
+            return Ok(rovray_scene::Slope {
+                direction: v,
+                point_at,
+                range,
+                altitude: None,
+                weights: (1.0, 0.0),
+            });
+        }
+        let slope_len = v.length();
+        let alt_len = altitude.map_or(0.0, |(a, _)| a.length());
+        let total = (slope_len + alt_len) as f32 as f64;
+        if total == 0.0 {
+            return self.err(kw.span, "Zero length for both slope and gradient.");
+        }
+        let w = slope_len / total;
+        Ok(rovray_scene::Slope {
+            direction: unit(v),
+            point_at,
+            range,
+            altitude: altitude.filter(|_| alt_len > 0.0).map(|(a, r)| (unit(a), r)),
+            weights: (w, 1.0 - w),
+        })
     }
 
     /// A `<u, v>` pair (a vector's first two components).

@@ -8,7 +8,7 @@ use crate::diagnostic::Diagnostic;
 use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::value::Value;
-use rovray_scene::{BlendMap, Finish, Interior, Normal, Pattern, PatternKind, Pigment, Rgbft, Texture};
+use rovray_scene::{BlendMap, Finish, Interior, Normal, NormalMap, Pattern, PatternKind, Pigment, Rgbft, Texture};
 
 /// A pigment while its modifiers are being read.
 struct PigmentBuilder {
@@ -120,6 +120,7 @@ fn plain_normal() -> Normal {
         amount: 0.5,
         accuracy: 0.02,
         no_bump_scale: false,
+        map: None,
     }
 }
 
@@ -269,6 +270,11 @@ impl Parser {
 
     /// `normal { … }` after the `{`, starting from `base`.
     pub(super) fn parse_normal_body(&mut self, base: Option<Normal>) -> PResult<Normal> {
+        self.normal_until(base, Punct::RBrace)
+    }
+
+    /// A normal body up to `end` (`}`, or `]` in a normal_map entry).
+    fn normal_until(&mut self, base: Option<Normal>, end: Punct) -> PResult<Normal> {
         let mut n = base;
         let mut t = self.next()?;
         if let TokenKind::Ident(sym) = t.kind {
@@ -294,12 +300,21 @@ impl Parser {
                 t = self.next()?;
             } else if is_pattern_keyword(k) {
                 let kind = self.pattern_head(t)?;
-                if list_size(&kind) > 0 && self.starts_normal_list()? {
-                    return Err(self.diag(Diagnostic::unsupported(t.span, "normal lists")));
-                }
+                let size = list_size(&kind);
                 // A new pattern keeps the amount of the normal it starts from.
                 let mut normal = n.take().unwrap_or_else(plain_normal);
                 normal.pattern = Pattern::new(kind);
+                normal.map = None;
+                if size > 0 && self.starts_normal_list()? {
+                    let mut entries = Vec::new();
+                    while entries.len() < size && self.accept_kw(Keyword::Normal)?.is_some() {
+                        self.expect_open("normal")?;
+                        let child = self.parse_normal_body(Some(self.default_normal()))?;
+                        entries.push((entries.len() as f32, child));
+                        self.opt_comma()?;
+                    }
+                    normal.map = Some(NormalMap::Normals(BlendMap { entries }));
+                }
                 self.opt_comma()?;
                 let next = self.peek()?;
                 if self.starts_expression(next) {
@@ -314,7 +329,7 @@ impl Parser {
         loop {
             let t = self.next()?;
             match t.kind {
-                TokenKind::Punct(Punct::RBrace) => return Ok(n),
+                TokenKind::Punct(p) if p == end => return Ok(n),
                 TokenKind::Keyword(k) if is_transform_keyword(k) => {
                     let (_, tr) = self.parse_transform_statement(t)?;
                     n.transform(&tr);
@@ -322,13 +337,69 @@ impl Parser {
                 TokenKind::Keyword(Keyword::BumpSize) => n.amount = self.parse_float()? as f32,
                 TokenKind::Keyword(Keyword::Accuracy) => n.accuracy = self.parse_float()? as f32,
                 TokenKind::Keyword(Keyword::NoBumpScale) => n.no_bump_scale = true,
-                TokenKind::Keyword(k @ (Keyword::SlopeMap | Keyword::NormalMap)) => {
-                    return self.unsupported_value(t, k.as_str());
+                TokenKind::Keyword(Keyword::NormalMap) => {
+                    n.map = Some(NormalMap::Normals(self.parse_normal_map()?));
+                }
+                TokenKind::Keyword(Keyword::SlopeMap) => {
+                    n.map = Some(NormalMap::Slopes(self.parse_slope_map()?));
                 }
                 TokenKind::Keyword(k) if is_pattern_modifier(k) => self.pattern_modifier(k, t, &mut n.pattern)?,
                 _ => return self.no_matching("normal", t),
             }
         }
+    }
+
+    /// The normal a map entry starts from: the default texture's.
+    fn default_normal(&self) -> Normal {
+        self.defaults.normal.clone().unwrap_or_else(plain_normal)
+    }
+
+    /// `normal_map { [v NORMAL_BODY] … }` (keyword read).
+    fn parse_normal_map(&mut self) -> PResult<BlendMap<Normal>> {
+        self.expect_open("normal_map")?;
+        let mut entries = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Punct(Punct::LBracket) => {
+                    let v = self.map_entry_value()?;
+                    let base = Some(self.default_normal());
+                    entries.push((v, self.normal_until(base, Punct::RBracket)?));
+                }
+                _ => return self.no_matching("normal_map", t),
+            }
+        }
+        if entries.is_empty() {
+            let at = self.peek()?.span;
+            return self.err(at, "Must have at least one entry in normal_map.");
+        }
+        Ok(BlendMap { entries })
+    }
+
+    /// `slope_map { [v <height, slope>] … }` (keyword read).
+    fn parse_slope_map(&mut self) -> PResult<BlendMap<[f64; 2]>> {
+        self.expect_open("slope_map")?;
+        let mut entries = Vec::new();
+        loop {
+            let t = self.next()?;
+            match t.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Punct(Punct::LBracket) => {
+                    let v = self.parse_float()? as f32;
+                    self.opt_comma()?;
+                    let hs = self.parse_vector()?;
+                    self.expect(Punct::RBracket)?;
+                    entries.push((v, [hs.x, hs.y]));
+                }
+                _ => return self.no_matching("slope_map", t),
+            }
+        }
+        if entries.is_empty() {
+            let at = self.peek()?.span;
+            return self.err(at, "Must have at least one entry in slope_map.");
+        }
+        Ok(BlendMap { entries })
     }
 
     fn starts_normal_list(&mut self) -> PResult<bool> {

@@ -2,6 +2,7 @@
 //! projection (perspective, orthographic, fisheye, ultra_wide_angle,
 //! omnimax, panoramic, cylinder 1–4, spherical).
 
+use crate::pattern::PatternContext;
 use crate::ray::Ray;
 use glam::DVec3;
 use rovray_scene::{Camera, Projection, Transform};
@@ -10,6 +11,8 @@ use std::f64::consts::PI;
 /// Generates camera rays for an image of a given size.
 pub struct CameraRays<'a> {
     camera: &'a Camera,
+    /// Patterns for the camera's `normal`.
+    patterns: &'a PatternContext,
     width: f64,
     height: f64,
     /// Unit direction, right and up (for the angle-based projections).
@@ -36,9 +39,10 @@ fn normalise(v: DVec3) -> DVec3 {
 
 impl<'a> CameraRays<'a> {
     /// Rays of `camera` for a `width × height` image.
-    pub fn new(camera: &'a Camera, width: u32, height: u32) -> Self {
+    pub fn new(camera: &'a Camera, patterns: &'a PatternContext, width: u32, height: u32) -> Self {
         CameraRays {
             camera,
+            patterns,
             width: width as f64,
             height: height as f64,
             unit: (
@@ -74,14 +78,20 @@ impl<'a> CameraRays<'a> {
         let (ud, ur, uu) = self.unit;
         let (lr, lu) = self.lengths;
         let deg = PI / 180.0;
-        let (origin, dir) = match c.projection {
-            Projection::Perspective => (c.location, c.direction + c.right * a + c.up * b),
-            Projection::Orthographic => (c.location + c.right * a + c.up * b, c.direction),
+        // Each arm also gives the point of the camera normal's pattern: the
+        // projection's last working coordinates.
+        let (origin, dir, (ea, eb)) = match c.projection {
+            Projection::Perspective => (c.location, c.direction + c.right * a + c.up * b, (a, b)),
+            Projection::Orthographic => (c.location + c.right * a + c.up * b, c.direction, (a, b)),
             Projection::UltraWideAngle => {
                 let k = lu / lr;
                 let a1 = a * (c.angle * deg);
                 let b1 = b * ((c.angle * k) * deg);
-                (c.location, ur * a1.sin() + uu * b1.sin() + ud * (a1.cos() * b1.cos()))
+                (
+                    c.location,
+                    ur * a1.sin() + uu * b1.sin() + ud * (a1.cos() * b1.cos()),
+                    (a1, b1),
+                )
             }
             Projection::Cylinder(kind) => {
                 let ang = c.angle * deg;
@@ -89,22 +99,22 @@ impl<'a> CameraRays<'a> {
                     1 => {
                         let a1 = a * ang;
                         let b1 = b * lu;
-                        (c.location, ur * a1.sin() + uu * b1 + ud * a1.cos())
+                        (c.location, ur * a1.sin() + uu * b1 + ud * a1.cos(), (a1, b1))
                     }
                     2 => {
                         let b1 = b * ang;
                         let a1 = a * lr;
-                        (c.location, ur * a1 + uu * b1.sin() + ud * b1.cos())
+                        (c.location, ur * a1 + uu * b1.sin() + ud * b1.cos(), (a1, b1))
                     }
                     3 => {
                         let a1 = a * ang;
                         let b1 = b * lu;
-                        (c.location + uu * b1, ur * a1.sin() + ud * a1.cos())
+                        (c.location + uu * b1, ur * a1.sin() + ud * a1.cos(), (a1, b1))
                     }
                     _ => {
                         let b1 = b * ang;
                         let a1 = a * lr;
-                        (c.location + ur * a1, uu * b1.sin() + ud * b1.cos())
+                        (c.location + ur * a1, uu * b1.sin() + ud * b1.cos(), (a1, b1))
                     }
                 }
             }
@@ -120,7 +130,7 @@ impl<'a> CameraRays<'a> {
                 } else {
                     q.tan()
                 };
-                (c.location, c.right * p.cos() + c.up * t + c.direction * p.sin())
+                (c.location, c.right * p.cos() + c.up * t + c.direction * p.sin(), (p, q))
             }
             Projection::Fisheye | Projection::Omnimax => {
                 let (mut u, mut v) = if c.projection == Projection::Fisheye {
@@ -162,16 +172,20 @@ impl<'a> CameraRays<'a> {
                     return None;
                 }
                 let d = ur * (phi.cos() * theta.sin()) + uu * (phi.sin() * theta.sin()) + ud * theta.cos();
-                (c.location, d)
+                (c.location, d, (phi, theta))
             }
             Projection::Spherical => {
                 let v1 = b * ((c.v_angle / 360.0) * (2.0 * PI));
                 let h1 = a * ((c.angle / 360.0) * (2.0 * PI));
                 let d = Transform::axis_rotation_radians(c.right, -v1).direction(c.direction);
                 let d = Transform::axis_rotation_radians(c.up, h1).direction(d);
-                (c.location, d)
+                (c.location, d, (h1, v1))
             }
         };
-        Some(Ray::new(origin, normalise(dir)))
+        let mut dir = normalise(dir);
+        if let Some(n) = &c.normal {
+            dir = normalise(crate::normal::perturb(self.patterns, n, DVec3::new(ea, eb, 0.0), dir));
+        }
+        Some(Ray::new(origin, dir))
     }
 }

@@ -94,7 +94,7 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
     let by = h.div_ceil(BLOCK);
     let total = (bx * by) as usize;
     let done = AtomicUsize::new(0);
-    let cam = CameraRays::new(&scene.camera, w, h);
+    let cam = CameraRays::new(&scene.camera, &prepared.patterns, w, h);
     let working = scene.settings.assumed_gamma.map_or(Curve::Neutral, Curve::power);
     let blocks: Vec<(u32, u32)> = (0..by).flat_map(|j| (0..bx).map(move |i| (i, j))).collect();
     let sequential = prepared.order_dependent;

@@ -43,6 +43,9 @@ pub struct Camera {
     pub angle: f64,
     /// `spherical`: the vertical angle in degrees.
     pub v_angle: f64,
+    /// `normal { }`: perturbs every ray direction (pattern in image
+    /// coordinates, not moved by the camera's transformations).
+    pub normal: Option<crate::Normal>,
 }
 
 impl Default for Camera {
@@ -56,6 +59,7 @@ impl Default for Camera {
             right: DVec3::new(1.33, 0.0, 0.0),
             angle: 90.0,
             v_angle: 180.0,
+            normal: None,
         }
     }
 }

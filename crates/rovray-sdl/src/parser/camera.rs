@@ -25,6 +25,7 @@ struct CameraSpec {
     up_given: bool,
     right_given: bool,
     transform: Option<Transform>,
+    normal: Option<rovray_scene::Normal>,
 }
 
 impl Default for CameraSpec {
@@ -43,6 +44,7 @@ impl Default for CameraSpec {
             up_given: false,
             right_given: false,
             transform: None,
+            normal: None,
         }
     }
 }
@@ -146,7 +148,11 @@ impl Parser {
                 Confidence | Variance => {
                     self.parse_float()?;
                 }
-                Normal => return Err(self.diag(Diagnostic::unsupported(t.span, "camera normal"))),
+                Normal => {
+                    self.expect_open("normal")?;
+                    let base = s.normal.take();
+                    s.normal = Some(self.parse_normal_body(base)?);
+                }
                 _ if is_transform_keyword(k) => {
                     let (_, tr) = self.parse_transform_statement(t)?;
                     s.transform = Some(match s.transform {
@@ -171,6 +177,7 @@ impl Parser {
             right: s.right,
             angle: s.angle.unwrap_or(if spherical { 360.0 } else { defaults.angle }),
             v_angle: s.v_angle.unwrap_or(defaults.v_angle),
+            normal: s.normal,
         };
         let planar = matches!(s.projection, Projection::Perspective | Projection::Orthographic);
         if let Some(a) = s.angle.filter(|_| planar) {

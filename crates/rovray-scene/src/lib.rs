@@ -43,7 +43,7 @@ pub use scene::Scene;
 pub use services::RenderServices;
 pub use settings::GlobalSettings;
 pub use span::{FileId, Span};
-pub use texture::{Finish, Interior, Layer, Normal, NormalMap, Pigment, Texture, TextureMap};
+pub use texture::{Finish, Interior, Irid, Layer, Normal, NormalMap, Pigment, Texture, TextureMap};
 pub use transform::Transform;
 pub use version::{Behaviour, LanguageVersion, IMPLICIT_EFFECTIVE_VERSION};
 

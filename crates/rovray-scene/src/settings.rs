@@ -19,6 +19,8 @@ pub struct GlobalSettings {
     pub noise_generator: u8,
     /// Number of wave sources of `ripples` and `waves`.
     pub number_of_waves: u32,
+    /// `irid_wavelength`: the wavelengths iridescence uses per channel.
+    pub irid_wavelength: Rgb,
 }
 
 impl Default for GlobalSettings {
@@ -31,6 +33,7 @@ impl Default for GlobalSettings {
             ior: 1.0,
             noise_generator: 2,
             number_of_waves: 10,
+            irid_wavelength: Rgb::new(0.70, 0.52, 0.48),
         }
     }
 }

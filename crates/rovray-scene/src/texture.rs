@@ -131,6 +131,19 @@ pub struct Finish {
     pub reflection_metallic: f32,
     /// Whether reflected energy is taken from transmission.
     pub conserve_energy: bool,
+    /// `irid { amount thickness t turbulence u }`: thin-film interference.
+    pub irid: Irid,
+}
+
+/// Iridescence of a finish.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Irid {
+    /// Strength (0: off).
+    pub amount: f32,
+    /// Film thickness.
+    pub thickness: f32,
+    /// Random variation of the thickness.
+    pub turbulence: f32,
 }
 
 impl Default for Finish {
@@ -154,6 +167,7 @@ impl Default for Finish {
             fresnel: false,
             reflection_metallic: 0.0,
             conserve_energy: false,
+            irid: Irid::default(),
         }
     }
 }

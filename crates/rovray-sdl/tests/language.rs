@@ -351,7 +351,7 @@ fn unused_declarations_built_from_unsupported_values_stay_silent() {
     let src = "#declare P = pigment { bozo }\n\
                #declare S = sky_sphere { pigment { gradient y pigment_map { [0 P] [1 P] } } }\n\
                #declare T = texture { pigment { P } } texture { pigment { P translate y } }\n\
-               #declare U = texture { pigment { rgb 1 } finish { irid { 0.3 } } }\n\
+               #declare U = texture { pigment { rgb 1 } finish { subsurface { translucency 0.3 } } }\n\
                #default { finish { ambient 0.2 } }\n\
                sphere { 0, 1 pigment { rgb 1 } }";
     let out = parse_text(src, "t.pov", ParseOptions::default());
@@ -360,7 +360,7 @@ fn unused_declarations_built_from_unsupported_values_stay_silent() {
     let used = format!("{src}\nsphere {{ 0, 1 texture {{ U }} }}");
     let out = parse_text(&used, "t.pov", ParseOptions::default());
     assert_eq!(out.unsupported.len(), 1);
-    assert_eq!(out.unsupported[0].message, "irid is not supported yet");
+    assert_eq!(out.unsupported[0].message, "subsurface is not supported yet");
 }
 
 #[test]

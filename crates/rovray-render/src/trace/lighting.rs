@@ -12,7 +12,7 @@ use crate::pigment;
 use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
 use glam::DVec3;
-use rovray_scene::{AreaLight, Finish, LightKind, LightSource, Rgb, Texture};
+use rovray_scene::{AreaLight, Finish, Irid, LightKind, LightSource, Rgb, Texture, Turbulence};
 
 /// Shadow rays ignore hits this close to either end.
 const SHADOW_TOLERANCE: f64 = 1e-3;
@@ -37,6 +37,10 @@ pub(super) struct LayerShading<'f> {
     pub view: DVec3,
     /// The object is lit from both sides.
     pub double_illuminate: bool,
+    /// The scene's `irid_wavelength`.
+    pub irid_wavelength: Rgb,
+    /// The scene's noise generator (iridescence turbulence).
+    pub noise_generator: u8,
 }
 
 /// Direction from `p` towards the light (unit) and the distance used for
@@ -599,7 +603,30 @@ fn shade(light: &LightSource, s: &LayerShading, lc: Rgb, l: DVec3, cos: f64, bac
             }
         }
     }
+    if f.irid.amount > 0.0 {
+        sum *= irid_factor(&f.irid, s.irid_wavelength, s.noise_generator, l, d, n, s.point);
+    }
     sum
+}
+
+/// Thin-film interference: per channel `1 + amount·cos(φ/λ)` with the
+/// phase from the film thickness (varied by turbulence) and the angles of
+/// the light direction `l` and the eye direction to the normal.
+pub(super) fn irid_factor(irid: &Irid, wavelengths: Rgb, gen: u8, l: DVec3, eye: DVec3, n: DVec3, p: DVec3) -> Rgb {
+    let mut thickness = irid.thickness as f64;
+    if irid.turbulence != 0.0 {
+        let t = Turbulence {
+            amount: DVec3::ONE,
+            octaves: 5,
+            omega: 0.5,
+            lambda: 2.0,
+        };
+        let noise = 2.0 * crate::noise::turbulence(p, &t, gen) - 1.0;
+        thickness *= 1.0 + noise * irid.turbulence as f64;
+    }
+    let phase = 2.0 * std::f64::consts::PI * thickness * (n.dot(l).abs() + n.dot(eye).abs());
+    let k = |w: f32| (1.0 + irid.amount as f64 * (phase / w as f64).cos()) as f32;
+    Rgb::new(k(wavelengths.r), k(wavelengths.g), k(wavelengths.b))
 }
 
 #[cfg(test)]

@@ -106,6 +106,7 @@ struct PendingReflection {
     normal: DVec3,
     amount: Rgb,
     exponent: f32,
+    irid: rovray_scene::Irid,
 }
 
 const MAX_LAYERS: usize = 16;
@@ -421,6 +422,7 @@ impl<'a> Tracer<'a> {
                     normal: nl,
                     amount,
                     exponent: f.reflection_exponent,
+                    irid: f.irid,
                 });
             }
             let att = opacity(c, self.modern_opacity);
@@ -434,6 +436,8 @@ impl<'a> Tracer<'a> {
                     normal: nl,
                     view: d,
                     double_illuminate: mat.flags.double_illuminate,
+                    irid_wavelength: settings.irid_wavelength,
+                    noise_generator: settings.noise_generator,
                 };
                 for (index, light) in self.scene.lights.iter().enumerate() {
                     local += self.light_contribution(index, light, &shading, stack, &mut light_cache);
@@ -468,7 +472,7 @@ impl<'a> Tracer<'a> {
             if tir && (r.normal - top_normal).abs().max_element() <= 1e-10 {
                 continue;
             }
-            let col = self.reflect(ray, p, r.normal, n, at.level, r.weight, stack);
+            let col = self.reflect(ray, p, r.normal, n, at.level, r.weight, stack, &r.irid);
             let col = if r.exponent != 1.0 {
                 col.map(|x| x.max(0.0).powf(1.0 / r.exponent))
             } else {
@@ -552,6 +556,7 @@ impl<'a> Tracer<'a> {
         level: u32,
         weight: f32,
         stack: &InteriorStack,
+        irid: &rovray_scene::Irid,
     ) -> Rgb {
         let d = ray.direction;
         let mut r = d - nl * (2.0 * d.dot(nl));
@@ -564,7 +569,12 @@ impl<'a> Tracer<'a> {
         }
         let refl = Ray::new(p, r.normalize());
         self.stats.reflected += 1;
-        self.trace(&refl, RayKind::Reflection, level, weight, stack, false).rgb
+        let col = self.trace(&refl, RayKind::Reflection, level, weight, stack, false).rgb;
+        if irid.amount > 0.0 {
+            let s = &self.scene.settings;
+            return col * lighting::irid_factor(irid, s.irid_wavelength, s.noise_generator, refl.direction, d, nl, p);
+        }
+        col
     }
 
     /// Transmission through the surface: the traced colour, whether total
@@ -619,8 +629,7 @@ impl<'a> Tracer<'a> {
         let c = -d.dot(n);
         let t = 1.0 + rel * rel * (c * c - 1.0);
         if t < 0.0 {
-            let col = self.reflect(ray, p, n, n, level, weight, stack);
-            let _ = top_finish;
+            let col = self.reflect(ray, p, n, n, level, weight, stack, &top_finish.irid);
             return (TraceColour { rgb: col, t: 0.0 }, true, fade);
         }
         let dir = d * rel + n * (rel * c - t.sqrt());

@@ -41,9 +41,7 @@ impl Parser {
                 }
                 AdcBailout => self.scene.settings.adc_bailout = self.parse_float()? as f32,
                 AmbientLight => self.scene.settings.ambient_light = self.parse_rgb()?,
-                IridWavelength => {
-                    self.parse_rgb()?;
-                }
+                IridWavelength => self.scene.settings.irid_wavelength = self.parse_rgb()?,
                 Charset => {
                     self.next()?;
                 }

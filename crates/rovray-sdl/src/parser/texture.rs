@@ -543,7 +543,20 @@ impl Parser {
                 ConserveEnergy => f.conserve_energy = true,
                 Reflection => self.parse_reflection(&mut f)?,
                 ReflectionExponent => f.reflection_exponent = self.parse_float()? as f32,
-                Irid | Subsurface => {
+                Irid => {
+                    self.expect_open("irid")?;
+                    f.irid.amount = self.parse_float()? as f32;
+                    loop {
+                        let m = self.next()?;
+                        match m.keyword() {
+                            Some(Thickness) => f.irid.thickness = self.parse_float()? as f32,
+                            Some(Turbulence) => f.irid.turbulence = self.parse_float()? as f32,
+                            _ if m.is(Punct::RBrace) => break,
+                            _ => return self.no_matching("irid", m),
+                        }
+                    }
+                }
+                Subsurface => {
                     return self.unsupported_value(t, k.as_str());
                 }
                 Ior | Caustics | Refraction => {

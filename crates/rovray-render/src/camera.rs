@@ -67,6 +67,28 @@ impl<'a> CameraRays<'a> {
     /// pixel centre is at `+0.5`), or None where the projection sends no
     /// ray (outside a fisheye's disc).
     pub fn ray(&self, x: f64, y: f64) -> Option<Ray> {
+        let (origin, dir, epoint) = self.project(x, y)?;
+        Some(Ray::new(origin, self.finish_direction(normalise(dir), epoint)))
+    }
+
+    /// Sample `number`'s ray through the lens of a focal-blurred camera.
+    pub fn blurred_ray(&self, blur: &crate::focal_blur::Blur, x: f64, y: f64, number: usize) -> Option<Ray> {
+        let (_, dir, epoint) = self.project(x, y)?;
+        let (origin, dir) = blur.lens_ray(self.camera, dir, x + 0.5, y - 0.5, number);
+        Some(Ray::new(origin, self.finish_direction(dir, epoint)))
+    }
+
+    /// The camera normal's perturbation of a unit direction.
+    fn finish_direction(&self, dir: DVec3, (ea, eb): (f64, f64)) -> DVec3 {
+        match &self.camera.normal {
+            Some(n) => normalise(crate::normal::perturb(self.patterns, n, DVec3::new(ea, eb, 0.0), dir)),
+            None => dir,
+        }
+    }
+
+    /// The projection's origin, unnormalised direction and the point of
+    /// the camera normal's pattern for sample position (x, y).
+    fn project(&self, x: f64, y: f64) -> Option<(DVec3, DVec3, (f64, f64))> {
         let c = self.camera;
         let (w, h) = (self.width, self.height);
         let xs = x + 0.5;
@@ -80,7 +102,7 @@ impl<'a> CameraRays<'a> {
         let deg = PI / 180.0;
         // Each arm also gives the point of the camera normal's pattern: the
         // projection's last working coordinates.
-        let (origin, dir, (ea, eb)) = match c.projection {
+        let (origin, dir, epoint) = match c.projection {
             Projection::Perspective => (c.location, c.direction + c.right * a + c.up * b, (a, b)),
             Projection::Orthographic => (c.location + c.right * a + c.up * b, c.direction, (a, b)),
             Projection::UltraWideAngle => {
@@ -182,10 +204,6 @@ impl<'a> CameraRays<'a> {
                 (c.location, d, (h1, v1))
             }
         };
-        let mut dir = normalise(dir);
-        if let Some(n) = &c.normal {
-            dir = normalise(crate::normal::perturb(self.patterns, n, DVec3::new(ea, eb, 0.0), dir));
-        }
-        Some(Ray::new(origin, dir))
+        Some((origin, dir, epoint))
     }
 }

@@ -5,6 +5,7 @@
 mod aa;
 mod bvh;
 mod camera;
+mod focal_blur;
 mod fractal;
 mod function;
 mod image_map;
@@ -95,6 +96,7 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
     let total = (bx * by) as usize;
     let done = AtomicUsize::new(0);
     let cam = CameraRays::new(&scene.camera, &prepared.patterns, w, h);
+    let blur = focal_blur::Blur::new(&scene.camera);
     let working = scene.settings.assumed_gamma.map_or(Curve::Neutral, Curve::power);
     let blocks: Vec<(u32, u32)> = (0..by).flat_map(|j| (0..bx).map(move |i| (i, j))).collect();
     let sequential = prepared.order_dependent;
@@ -111,6 +113,18 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
             .single_origin()
             .then(|| tracer.containing_interiors(scene.camera.location));
         let mut sample = |x: f64, y: f64| {
+            if let Some(blur) = &blur {
+                // Lens rays start at different points: their interiors are found one by one.
+                return blur.sample(
+                    x,
+                    y,
+                    |x, y, n| cam.blurred_ray(blur, x, y, n),
+                    |ray| {
+                        let stack = tracer.containing_interiors(ray.origin);
+                        tracer.trace_camera_ray(ray, &stack)
+                    },
+                );
+            }
             // Where the projection sends no ray the sample is transparent black.
             let Some(ray) = cam.ray(x, y) else {
                 return TraceColour {

@@ -46,6 +46,25 @@ pub struct Camera {
     /// `normal { }`: perturbs every ray direction (pattern in image
     /// coordinates, not moved by the camera's transformations).
     pub normal: Option<crate::Normal>,
+    /// Focal blur (`aperture` and `blur_samples`), if on.
+    pub focal_blur: Option<FocalBlur>,
+}
+
+/// Focal blur settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FocalBlur {
+    /// Lens diameter.
+    pub aperture: f64,
+    /// Rays always traced per sample before the variance test may stop.
+    pub min_samples: usize,
+    /// Rays traced at most per sample.
+    pub max_samples: usize,
+    /// `confidence`.
+    pub confidence: f64,
+    /// `variance`.
+    pub variance: f64,
+    /// Distance to the sharp plane (before the camera's transformations).
+    pub focal_distance: f64,
 }
 
 impl Default for Camera {
@@ -60,6 +79,7 @@ impl Default for Camera {
             angle: 90.0,
             v_angle: 180.0,
             normal: None,
+            focal_blur: None,
         }
     }
 }

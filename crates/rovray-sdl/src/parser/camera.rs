@@ -26,6 +26,11 @@ struct CameraSpec {
     right_given: bool,
     transform: Option<Transform>,
     normal: Option<rovray_scene::Normal>,
+    aperture: f64,
+    blur_samples: (i64, i64),
+    confidence: f64,
+    variance: f64,
+    focal_point: Option<DVec3>,
 }
 
 impl Default for CameraSpec {
@@ -45,6 +50,11 @@ impl Default for CameraSpec {
             right_given: false,
             transform: None,
             normal: None,
+            aperture: 0.0,
+            blur_samples: (0, 0),
+            confidence: 0.9,
+            variance: 1.0 / 10000.0,
+            focal_point: None,
         }
     }
 }
@@ -130,23 +140,41 @@ impl Parser {
                         });
                     }
                 }
-                Aperture => {
-                    let a = self.parse_float()?;
-                    if a > 0.0 {
-                        return Err(self.diag(Diagnostic::unsupported(t.span, "focal blur (aperture)")));
-                    }
-                }
-                FocalPoint => {
-                    self.parse_vector()?;
-                }
+                Aperture => s.aperture = self.parse_float()?,
+                FocalPoint => s.focal_point = Some(self.parse_vector()?),
                 BlurSamples => {
-                    self.parse_float()?;
-                    if self.accept(Punct::Comma)? {
-                        self.parse_float()?;
+                    let a = self.parse_float()?;
+                    s.blur_samples = if self.accept(Punct::Comma)? {
+                        let b = self.parse_float()? as i64;
+                        let m = a as i64;
+                        if m <= 0 {
+                            return self.err(t.span, "Illegal minimum number of focal blur samples.");
+                        }
+                        if m > b {
+                            return self.err(t.span, "Focal blur samples minimum exceeds maximum.");
+                        }
+                        (m, b)
+                    } else {
+                        (0, a as i64)
+                    };
+                }
+                Confidence => {
+                    let c = self.parse_float()?;
+                    if c > 0.0 && c < 1.0 {
+                        s.confidence = c;
+                    } else {
+                        self.warn(t.span, "Illegal confidence value. Using default 0.9.");
+                        s.confidence = 0.9;
                     }
                 }
-                Confidence | Variance => {
-                    self.parse_float()?;
+                Variance => {
+                    let v = self.parse_float()?;
+                    if (0.0..=1.0).contains(&v) {
+                        s.variance = v;
+                    } else {
+                        self.warn(t.span, "Illegal variance value. Using default 0.0001.");
+                        s.variance = 1.0 / 10000.0;
+                    }
                 }
                 Normal => {
                     self.expect_open("normal")?;
@@ -178,8 +206,12 @@ impl Parser {
             angle: s.angle.unwrap_or(if spherical { 360.0 } else { defaults.angle }),
             v_angle: s.v_angle.unwrap_or(defaults.v_angle),
             normal: s.normal,
+            focal_blur: None,
         };
         let planar = matches!(s.projection, Projection::Perspective | Projection::Orthographic);
+        // POV-Ray's focal distance without focal_point: 1 unless an angle
+        // or look_at fixed the direction's length.
+        let mut direction_length = 1.0;
         if let Some(a) = s.angle.filter(|_| planar) {
             if a >= 180.0 {
                 return self.err(kw.span, "Viewing angle has to be smaller than 180 degrees.");
@@ -187,6 +219,7 @@ impl Parser {
             if a > 0.0 {
                 let len = cam.right.length() / (2.0 * (a.to_radians() / 2.0).tan());
                 cam.direction = cam.direction.normalize() * len;
+                direction_length = len;
             }
         }
         if let Some(look_at) = s.look_at {
@@ -208,6 +241,7 @@ impl Parser {
             let r = r.normalize();
             let u = d.cross(r);
             cam.direction = d * dl;
+            direction_length = dl;
             cam.right = if handed > 0.0 { r * rl } else { r * -rl };
             cam.up = u * ul;
         }
@@ -218,6 +252,23 @@ impl Parser {
                 cam.right *= k1 / k2;
                 cam.up *= k1 / k2;
             }
+        }
+        if s.aperture != 0.0 && s.blur_samples.1 > 0 {
+            let mut focal_distance = match s.focal_point {
+                Some(p) => (p - s.location).length(),
+                None => direction_length,
+            };
+            if focal_distance == 0.0 {
+                focal_distance = 1.0;
+            }
+            cam.focal_blur = Some(rovray_scene::FocalBlur {
+                aperture: s.aperture,
+                min_samples: s.blur_samples.0 as usize,
+                max_samples: s.blur_samples.1 as usize,
+                confidence: s.confidence,
+                variance: s.variance,
+                focal_distance,
+            });
         }
         if let Some(t) = s.transform {
             transform_camera(&mut cam, &t);

@@ -707,6 +707,9 @@ impl Parser {
     /// (`checker texture {…} texture {…}`) or a `texture_map`, pattern
     /// modifiers and transformations, up to the closing `}`.
     fn patterned_texture(&mut self, t: Tok) -> PResult<Texture> {
+        if t.is_kw(Keyword::Tiles) {
+            return self.tiles_texture(t);
+        }
         let kind = self.pattern_head(t)?;
         let average = kind == PatternKind::Average;
         let n = list_size(&kind);
@@ -749,16 +752,61 @@ impl Parser {
         let Some(entries) = entries else {
             return self.err(t.span, "Patterned texture must have texture_map.");
         };
-        Ok(Texture {
-            layers: vec![rovray_scene::Layer::default()],
-            map: Some(Box::new(rovray_scene::TextureMap {
-                pattern,
-                average,
-                entries,
-            })),
-        })
+        Ok(patterned(pattern, average, entries))
     }
 
+    /// `tiles { TEXTURES tile2 TEXTURES }` (keyword read): a checker of two
+    /// (layered) textures, the first on checker's second squares, then the
+    /// texture's transformations.
+    fn tiles_texture(&mut self, t: Tok) -> PResult<Texture> {
+        self.expect_open("tiles")?;
+        let mut tiles = Vec::new();
+        for second in [false, true] {
+            if second {
+                let k = self.next()?;
+                if !k.is_kw(Keyword::Tile2) {
+                    return self.expected("'tile2'", k);
+                }
+            }
+            let mut layers = Vec::new();
+            while self.accept_kw(Keyword::Texture)?.is_some() {
+                self.expect_open("texture")?;
+                layers.push(self.parse_texture_body()?);
+            }
+            // The first tile is where checker is 1, the second where it is 0.
+            tiles.push((if second { 0.0 } else { 1.0 }, self.stack_layers(t, layers)?));
+        }
+        tiles.reverse();
+        self.expect(Punct::RBrace)?;
+        let mut pattern = Pattern::new(PatternKind::Checker);
+        loop {
+            let m = self.next()?;
+            match m.kind {
+                TokenKind::Punct(Punct::RBrace) => break,
+                TokenKind::Keyword(k) if is_transform_keyword(k) => {
+                    let (_, tr) = self.parse_transform_statement(m)?;
+                    pattern.transform(&tr);
+                }
+                _ => return self.no_matching("texture", m),
+            }
+        }
+        Ok(patterned(pattern, false, BlendMap { entries: tiles }))
+    }
+}
+
+/// A texture chosen per point by a pattern.
+fn patterned(pattern: Pattern, average: bool, entries: BlendMap<Texture>) -> Texture {
+    Texture {
+        layers: vec![rovray_scene::Layer::default()],
+        map: Some(Box::new(rovray_scene::TextureMap {
+            pattern,
+            average,
+            entries,
+        })),
+    }
+}
+
+impl Parser {
     /// `texture_map { [v TEXTURE] … }` (keyword read): each entry is a
     /// texture body, or a texture identifier.
     fn parse_texture_map(&mut self) -> PResult<BlendMap<Texture>> {

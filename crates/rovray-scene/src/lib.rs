@@ -14,6 +14,7 @@ mod isosurface;
 mod light;
 mod mesh;
 mod object;
+mod patch;
 mod pattern;
 mod scene;
 mod services;
@@ -35,6 +36,7 @@ pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
 };
 pub use object::{BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
+pub use patch::BicubicPatch;
 pub use pattern::{
     BlackHole, BlendMap, Crackle, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Slope, Turbulence, Warp,
     Wave,

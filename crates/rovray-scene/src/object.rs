@@ -189,6 +189,8 @@ pub enum Shape {
     Isosurface(Box<crate::Isosurface>),
     /// `height_field`: a grid of heights in the unit cube.
     HeightField(Box<crate::HeightField>),
+    /// `bicubic_patch`.
+    BicubicPatch(Box<crate::BicubicPatch>),
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.
@@ -413,6 +415,15 @@ impl Object {
                 }
             }
             Shape::Quadric { coeffs } => *coeffs = transform_quadric(coeffs, t),
+            Shape::BicubicPatch(patch) => {
+                for p in patch.points.iter_mut().flatten() {
+                    *p = match op {
+                        TransformOp::Translate(v) => *p + v,
+                        TransformOp::Scale(v) => *p * v,
+                        _ => t.point(*p),
+                    };
+                }
+            }
             _ => self.compose(t),
         }
     }

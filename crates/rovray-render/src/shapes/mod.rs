@@ -5,6 +5,7 @@
 
 mod basic;
 mod bcyl;
+mod bicubic;
 mod blob;
 mod cone;
 mod disc;
@@ -104,6 +105,8 @@ pub enum Primitive {
     Isosurface(Box<isosurface::IsoShape>),
     /// Height field.
     HeightField(Box<heightfield::HeightFieldShape>),
+    /// Bicubic patch in world space.
+    Bicubic(Box<bicubic::Bicubic>),
 }
 
 impl Primitive {
@@ -221,6 +224,7 @@ impl Primitive {
                 Primitive::HeightField(Box::new(heightfield::HeightFieldShape::new(hf))),
                 with(heightfield::HeightFieldShape::canonical(hf)),
             ),
+            Shape::BicubicPatch(patch) => (Primitive::Bicubic(Box::new(bicubic::Bicubic::new(patch))), None),
             Shape::Csg(_) | Shape::Light(_) => return None,
         })
     }
@@ -247,6 +251,7 @@ impl Primitive {
             Primitive::Glyph(g) => g.intersect(ray, transform, out),
             Primitive::Isosurface(i) => i.intersect(ray, transform, out),
             Primitive::HeightField(h) => h.intersect(ray, transform, out),
+            Primitive::Bicubic(b) => b.intersect(ray, out),
         }
     }
 
@@ -272,6 +277,7 @@ impl Primitive {
             Primitive::Glyph(g) => g.normal(kind, param, transform),
             Primitive::Isosurface(i) => i.normal(p, kind, transform),
             Primitive::HeightField(h) => h.normal(p, kind, transform),
+            Primitive::Bicubic(b) => b.normal(p, kind),
         }
     }
 
@@ -280,7 +286,7 @@ impl Primitive {
         match self {
             Primitive::Quadric(q) => return q.inside(p),
             Primitive::Mesh(m) => return m.inside(p, transform),
-            Primitive::Triangle(_) | Primitive::Polygon(_) => return false,
+            Primitive::Triangle(_) | Primitive::Polygon(_) | Primitive::Bicubic(_) => return false,
             _ => {}
         }
         let p = match transform {
@@ -303,7 +309,11 @@ impl Primitive {
             Primitive::Glyph(g) => g.inside_local(p),
             Primitive::Isosurface(i) => i.inside_local(p),
             Primitive::HeightField(h) => h.inside_local(p),
-            Primitive::Quadric(_) | Primitive::Mesh(_) | Primitive::Triangle(_) | Primitive::Polygon(_) => {
+            Primitive::Quadric(_)
+            | Primitive::Mesh(_)
+            | Primitive::Triangle(_)
+            | Primitive::Polygon(_)
+            | Primitive::Bicubic(_) => {
                 unreachable!("handled above")
             }
         }
@@ -341,6 +351,7 @@ impl Primitive {
             Primitive::Disc(d) => d.local_bounds(),
             Primitive::Torus(t) => t.local_bounds(),
             Primitive::Triangle(t) => return Some(t.bounds()),
+            Primitive::Bicubic(b) => return Some(b.bounds()),
             Primitive::Mesh(m) => m.local_bounds(),
             Primitive::Polygon(p) => p.local_bounds(),
             Primitive::Superellipsoid(s) => s.local_bounds(),

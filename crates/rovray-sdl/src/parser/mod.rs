@@ -23,6 +23,7 @@ mod light;
 mod material;
 mod mesh;
 mod objects;
+mod patch;
 mod pattern;
 mod scene;
 mod settings;

@@ -116,6 +116,7 @@ impl Parser {
             Blob => self.parse_blob(t),
             Isosurface => self.parse_isosurface(t),
             HeightField => self.parse_height_field(t),
+            BicubicPatch => self.parse_bicubic_patch(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
         }

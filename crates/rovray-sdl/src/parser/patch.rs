@@ -1,0 +1,81 @@
+//! `bicubic_patch { … }`: the keyword header (or the old positional one),
+//! `uv_vectors` and the 16 control points.
+
+use super::stream::Tok;
+use super::{PResult, Parser};
+use crate::keywords::Keyword;
+use crate::lexer::TokenKind;
+use rovray_scene::glam::{DVec2, DVec3};
+use rovray_scene::{BicubicPatch, Object, Shape};
+
+impl Parser {
+    /// `bicubic_patch { … }` (keyword read).
+    pub(super) fn parse_bicubic_patch(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("bicubic_patch")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "bicubic_patch");
+        }
+        let mut patch = BicubicPatch {
+            points: [[DVec3::ZERO; 4]; 4],
+            flatness: 0.0,
+            u_steps: 0,
+            v_steps: 0,
+            uv: [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y],
+        };
+        let mut kind: Option<i64> = None;
+        let first = self.peek()?;
+        if matches!(first.kind, TokenKind::Number(_)) {
+            self.warn(first.span, "Should use keywords for bicubic parameters.");
+            let k = self.parse_float()? as i64;
+            if k == 2 || k == 3 {
+                patch.flatness = self.parse_float()?;
+            } else {
+                patch.flatness = 0.1;
+            }
+            patch.u_steps = self.parse_float()? as i64;
+            patch.v_steps = self.parse_float()? as i64;
+            kind = Some(k);
+        } else {
+            loop {
+                let t = self.next()?;
+                match t.keyword() {
+                    Some(Keyword::Type) => kind = Some(self.parse_float()? as i64),
+                    Some(Keyword::Flatness) => patch.flatness = self.parse_float()?,
+                    Some(Keyword::USteps) => patch.u_steps = self.parse_float()? as i64,
+                    Some(Keyword::VSteps) => patch.v_steps = self.parse_float()? as i64,
+                    Some(Keyword::Accuracy) => {
+                        self.parse_float()?;
+                    }
+                    Some(Keyword::UvVectors) => {
+                        for (i, uv) in patch.uv.iter_mut().enumerate() {
+                            if i > 0 {
+                                self.opt_comma()?;
+                            }
+                            let v = self.parse_vector()?;
+                            *uv = DVec2::new(v.x, v.y);
+                        }
+                        break;
+                    }
+                    _ => {
+                        self.unget(t);
+                        break;
+                    }
+                }
+            }
+        }
+        match kind {
+            None => return self.err(kw.span, "Undefined bicubic patch type."),
+            Some(k) if k < 0 => return self.err(kw.span, "Undefined bicubic patch type."),
+            Some(k) if k > 1 => self.warn(kw.span, "Patch type no longer supported. Using type 1."),
+            _ => {}
+        }
+        for i in 0..4 {
+            for j in 0..4 {
+                self.opt_comma()?;
+                patch.points[i][j] = self.parse_vector()?;
+            }
+        }
+        let obj = Object::new(Shape::BicubicPatch(Box::new(patch)), kw.span);
+        self.finish_object(obj, kw, "bicubic_patch")
+    }
+}

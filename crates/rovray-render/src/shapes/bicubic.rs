@@ -38,7 +38,7 @@ struct Node {
 #[derive(Clone, Debug)]
 enum NodeKind {
     Inner(Vec<usize>),
-    Leaf([Option<Tri>; 2]),
+    Leaf(Box<[Option<Tri>; 2]>),
 }
 
 /// A prepared patch.
@@ -257,7 +257,7 @@ impl Bicubic {
             let cp = &patch.points;
             let t1 = triangle(cp, [q[0][0], q[0][3], q[3][3]], [(u0, v0), (u0, v1), (u1, v1)]);
             let t2 = triangle(cp, [q[0][0], q[3][3], q[3][0]], [(u0, v0), (u1, v1), (u1, v0)]);
-            NodeKind::Leaf([t1, t2])
+            NodeKind::Leaf(Box::new([t1, t2]))
         } else {
             let (um, vm) = ((u0 + u1) / 2.0, (v0 + v1) / 2.0);
             let mut children = Vec::new();

@@ -36,7 +36,7 @@ pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
 };
 pub use object::{BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
-pub use patch::BicubicPatch;
+pub use patch::{BicubicPatch, JuliaAlgebra, JuliaFractal, JuliaFunction};
 pub use pattern::{
     BlackHole, BlendMap, Crackle, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Slope, Turbulence, Warp,
     Wave,

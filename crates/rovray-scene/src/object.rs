@@ -191,6 +191,8 @@ pub enum Shape {
     HeightField(Box<crate::HeightField>),
     /// `bicubic_patch`.
     BicubicPatch(Box<crate::BicubicPatch>),
+    /// `julia_fractal`.
+    JuliaFractal(Box<crate::JuliaFractal>),
     /// A CSG combination.
     Csg(Csg),
     /// A light source placed inside a CSG; lifted into the scene's light list.

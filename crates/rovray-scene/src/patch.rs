@@ -1,5 +1,6 @@
-//! `bicubic_patch`: a Bézier patch of 16 control points, drawn as flat
-//! triangles of an adaptive subdivision with smooth normals.
+//! Shapes defined by a few numbers and drawn by subdivision or marching:
+//! `bicubic_patch` (16 control points, drawn as the flat triangles of an
+//! adaptive subdivision with smooth normals) and `julia_fractal`.
 
 use glam::{DVec2, DVec3};
 
@@ -16,4 +17,41 @@ pub struct BicubicPatch {
     pub v_steps: i64,
     /// `uv_vectors`: texture coordinates of the corners.
     pub uv: [DVec2; 4],
+}
+
+/// The algebra of a `julia_fractal`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JuliaAlgebra {
+    /// `quaternion` (the default).
+    Quaternion,
+    /// `hypercomplex`.
+    Hypercomplex,
+}
+
+/// The iterated function of a `julia_fractal`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JuliaFunction {
+    /// `sqr`: z² + c (the default).
+    Sqr,
+    /// `cube`: z³ + c (hypercomplex: really z² + c, as in POV-Ray 3.7).
+    Cube,
+    /// `reciprocal`: 1/z + c (hypercomplex only).
+    Reciprocal,
+}
+
+/// A 4-D Julia set sliced into 3-D.
+#[derive(Clone, Debug, PartialEq)]
+pub struct JuliaFractal {
+    /// The Julia parameter.
+    pub c: [f64; 4],
+    /// The algebra.
+    pub algebra: JuliaAlgebra,
+    /// The function.
+    pub function: JuliaFunction,
+    /// `max_iteration`.
+    pub iterations: usize,
+    /// The minimum march step, 1 / `precision`.
+    pub step: f64,
+    /// `slice` normal (unit 4-vector) and distance.
+    pub slice: ([f64; 4], f64),
 }

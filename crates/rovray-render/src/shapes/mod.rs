@@ -12,6 +12,7 @@ mod disc;
 mod glyph;
 mod heightfield;
 mod isosurface;
+mod julia;
 mod lathe;
 mod poly;
 mod prism;
@@ -107,6 +108,8 @@ pub enum Primitive {
     HeightField(Box<heightfield::HeightFieldShape>),
     /// Bicubic patch in world space.
     Bicubic(Box<bicubic::Bicubic>),
+    /// Julia fractal.
+    Julia(Box<julia::Julia>),
 }
 
 impl Primitive {
@@ -224,6 +227,7 @@ impl Primitive {
                 Primitive::HeightField(Box::new(heightfield::HeightFieldShape::new(hf))),
                 with(heightfield::HeightFieldShape::canonical(hf)),
             ),
+            Shape::JuliaFractal(f) => (Primitive::Julia(Box::new(julia::Julia::new(f))), user),
             Shape::BicubicPatch(patch) => (Primitive::Bicubic(Box::new(bicubic::Bicubic::new(patch))), None),
             Shape::Csg(_) | Shape::Light(_) => return None,
         })
@@ -252,6 +256,7 @@ impl Primitive {
             Primitive::Isosurface(i) => i.intersect(ray, transform, out),
             Primitive::HeightField(h) => h.intersect(ray, transform, out),
             Primitive::Bicubic(b) => b.intersect(ray, out),
+            Primitive::Julia(j) => j.intersect(ray, transform, out),
         }
     }
 
@@ -278,6 +283,7 @@ impl Primitive {
             Primitive::Isosurface(i) => i.normal(p, kind, transform),
             Primitive::HeightField(h) => h.normal(p, kind, transform),
             Primitive::Bicubic(b) => b.normal(p, kind),
+            Primitive::Julia(j) => j.normal(p, transform),
         }
     }
 
@@ -309,6 +315,7 @@ impl Primitive {
             Primitive::Glyph(g) => g.inside_local(p),
             Primitive::Isosurface(i) => i.inside_local(p),
             Primitive::HeightField(h) => h.inside_local(p),
+            Primitive::Julia(j) => j.inside_local(p),
             Primitive::Quadric(_)
             | Primitive::Mesh(_)
             | Primitive::Triangle(_)
@@ -338,6 +345,7 @@ impl Primitive {
             Primitive::Sor(s) => s.in_csg = true,
             Primitive::Blob(b) => b.in_csg = true,
             Primitive::HeightField(h) => h.in_csg = true,
+            Primitive::Julia(j) => j.in_csg = true,
             _ => {}
         }
     }
@@ -362,6 +370,7 @@ impl Primitive {
             Primitive::Glyph(g) => g.local_bounds(),
             Primitive::Isosurface(i) => i.local_bounds(),
             Primitive::HeightField(h) => h.local_bounds(),
+            Primitive::Julia(j) => j.local_bounds(),
             Primitive::Plane { .. } | Primitive::Quadric(_) | Primitive::Poly(_) => return None,
         };
         Some(match transform {

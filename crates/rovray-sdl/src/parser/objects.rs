@@ -117,6 +117,7 @@ impl Parser {
             Isosurface => self.parse_isosurface(t),
             HeightField => self.parse_height_field(t),
             BicubicPatch => self.parse_bicubic_patch(t),
+            JuliaFractal => self.parse_julia_fractal(t),
             _ if is_object_keyword(k) => self.unsupported_value(t, k.as_str()),
             _ => self.expected("'object'", t),
         }

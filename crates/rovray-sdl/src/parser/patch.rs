@@ -79,3 +79,85 @@ impl Parser {
         self.finish_object(obj, kw, "bicubic_patch")
     }
 }
+
+impl Parser {
+    /// `julia_fractal { c [algebra] [function] [max_iteration n] [precision p] [slice …] … }`.
+    pub(super) fn parse_julia_fractal(&mut self, kw: Tok) -> PResult<Object> {
+        use rovray_scene::{JuliaAlgebra, JuliaFractal, JuliaFunction};
+        self.expect_open("julia_fractal")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "julia_fractal");
+        }
+        let n = self.parse_full()?;
+        let c = match n.n {
+            1 => [n.v[0]; 4],
+            _ => [n.v[0], n.v[1], n.v[2], n.v[3]],
+        };
+        let mut f = JuliaFractal {
+            c,
+            algebra: JuliaAlgebra::Quaternion,
+            function: JuliaFunction::Sqr,
+            iterations: 20,
+            step: 1.0 / 20.0,
+            slice: ([0.0, 0.0, 0.0, 1.0], 0.0),
+        };
+        loop {
+            let t = self.next()?;
+            match t.keyword() {
+                Some(Keyword::Quaternion) => f.algebra = JuliaAlgebra::Quaternion,
+                Some(Keyword::Hypercomplex) => f.algebra = JuliaAlgebra::Hypercomplex,
+                Some(Keyword::Sqr) => f.function = JuliaFunction::Sqr,
+                Some(Keyword::Cube) => f.function = JuliaFunction::Cube,
+                Some(Keyword::Reciprocal) => f.function = JuliaFunction::Reciprocal,
+                Some(
+                    k @ (Keyword::Exp
+                    | Keyword::Ln
+                    | Keyword::Sin
+                    | Keyword::Asin
+                    | Keyword::Sinh
+                    | Keyword::Asinh
+                    | Keyword::Cos
+                    | Keyword::Acos
+                    | Keyword::Cosh
+                    | Keyword::Acosh
+                    | Keyword::Tan
+                    | Keyword::Atan
+                    | Keyword::Tanh
+                    | Keyword::Atanh
+                    | Keyword::Pwr),
+                ) => {
+                    return self.unsupported_value(t, &format!("julia_fractal {}", k.as_str()));
+                }
+                Some(Keyword::MaxIteration) => {
+                    let n = self.parse_float()?.floor() as i64;
+                    f.iterations = n.max(1) as usize;
+                }
+                Some(Keyword::Precision) => f.step = 1.0 / self.parse_float()?.max(1.0),
+                Some(Keyword::Slice) => {
+                    let s = self.parse_full()?;
+                    let s = [s.v[0], s.v[1], s.v[2], s.v[3]];
+                    self.opt_comma()?;
+                    let d = self.parse_float()?;
+                    let p: f64 = s.iter().map(|x| x * x).sum();
+                    if p.abs() < 1e-10 {
+                        return self.err(t.span, "Slice vector is zero.");
+                    }
+                    if s[3].abs() < 1e-10 {
+                        return self.err(t.span, "Slice t component is zero.");
+                    }
+                    let k = 1.0 / p.sqrt();
+                    f.slice = (s.map(|x| x * k), d);
+                }
+                _ => {
+                    self.unget(t);
+                    break;
+                }
+            }
+        }
+        if f.algebra == JuliaAlgebra::Quaternion && f.function == JuliaFunction::Reciprocal {
+            return self.err(kw.span, "Illegal function: quaternion only supports sqr and cube");
+        }
+        let obj = Object::new(Shape::JuliaFractal(Box::new(f)), kw.span);
+        self.finish_object(obj, kw, "julia_fractal")
+    }
+}

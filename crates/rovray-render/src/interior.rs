@@ -35,6 +35,11 @@ impl InteriorStack {
         self.len = self.len.saturating_sub(1);
     }
 
+    /// The interiors on the stack, outermost first.
+    pub fn ids(&self) -> &[u32] {
+        &self.ids[..self.len as usize]
+    }
+
     /// Whether `id` is anywhere on the stack.
     pub fn contains(&self, id: usize) -> bool {
         self.ids[..self.len as usize].contains(&(id as u32))

@@ -5,6 +5,7 @@
 mod aa;
 mod bvh;
 mod camera;
+mod chi2;
 mod focal_blur;
 mod fractal;
 mod function;

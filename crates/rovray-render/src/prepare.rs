@@ -4,6 +4,7 @@
 
 use crate::bvh::{Aabb, Bvh};
 use crate::shapes::Primitive;
+use crate::trace::media::MediaInfo;
 use glam::DVec3;
 use rovray_scene::{CsgOp, Interior, Object, ObjectFlags, Scene, Shape, Texture, Transform};
 use std::collections::HashMap;
@@ -107,6 +108,10 @@ pub struct PreparedScene {
     /// Some primitive keeps state from ray to ray (isosurfaces), so the
     /// image depends on the order rays are traced in.
     pub order_dependent: bool,
+    /// The media of each interior, prepared.
+    pub interior_media: Vec<Vec<MediaInfo>>,
+    /// The atmosphere's media, prepared.
+    pub atmosphere: Vec<MediaInfo>,
 }
 
 struct Builder {
@@ -475,6 +480,12 @@ impl PreparedScene {
             },
             leaves: b.leaves,
             materials: b.materials,
+            interior_media: b
+                .interiors
+                .iter()
+                .map(|i| i.media.iter().map(MediaInfo::new).collect())
+                .collect(),
+            atmosphere: scene.atmosphere.iter().map(MediaInfo::new).collect(),
             interiors: b.interiors,
             patterns: b.patterns,
         }

@@ -12,6 +12,7 @@ mod glyph;
 mod image;
 mod isosurface;
 mod light;
+mod media;
 mod mesh;
 mod object;
 mod patch;
@@ -32,6 +33,7 @@ pub use glyph::{Glyph, GlyphSegment};
 pub use image::{HeightField, ImageData, ImageMap, MapType};
 pub use isosurface::{IsoContainer, Isosurface};
 pub use light::{AreaLight, LightKind, LightSource};
+pub use media::Media;
 pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
 };

@@ -345,6 +345,13 @@ impl Object {
         if let Some(tex) = &mut self.interior_texture {
             Arc::make_mut(tex).transform(t);
         }
+        if let Some(i) = &mut self.interior {
+            if !i.media.is_empty() {
+                for m in &mut Arc::make_mut(i).media {
+                    m.transform(t);
+                }
+            }
+        }
     }
 
     fn compose(&mut self, t: &Transform) {

@@ -19,6 +19,8 @@ pub struct Scene {
     pub fogs: Vec<Fog>,
     /// Rainbows, in the order written.
     pub rainbows: Vec<Rainbow>,
+    /// Top-level `media { }`: the atmosphere, in written order.
+    pub atmosphere: Vec<crate::Media>,
     /// `global_settings`.
     pub settings: GlobalSettings,
     /// The language version state at the end of parsing.
@@ -35,6 +37,7 @@ impl Default for Scene {
             sky_sphere: None,
             fogs: Vec::new(),
             rainbows: Vec::new(),
+            atmosphere: Vec::new(),
             settings: GlobalSettings::default(),
             version: LanguageVersion::default(),
         }

@@ -278,6 +278,8 @@ pub struct Interior {
     pub dispersion_samples: u32,
     /// Obsolete `refraction` multiplier.
     pub old_refraction: f32,
+    /// `media { }` blocks, in written order.
+    pub media: Vec<crate::Media>,
 }
 
 impl Default for Interior {
@@ -291,6 +293,7 @@ impl Default for Interior {
             dispersion: 1.0,
             dispersion_samples: 7,
             old_refraction: 1.0,
+            media: Vec::new(),
         }
     }
 }

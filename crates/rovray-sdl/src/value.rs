@@ -156,6 +156,8 @@ pub enum Value {
     Interior(Rc<Interior>),
     /// A material.
     Material(Rc<Material>),
+    /// A `media { }` block.
+    Media(Rc<rovray_scene::Media>),
     /// A camera.
     Camera(Rc<Camera>),
     /// A transformation.
@@ -194,6 +196,7 @@ impl Value {
             Value::Finish(_) => "finish",
             Value::Interior(_) => "interior",
             Value::Material(_) => "material",
+            Value::Media(_) => "media",
             Value::Camera(_) => "camera",
             Value::Transform(_) => "transform",
             Value::ColourMap(_) => "color_map",

@@ -278,11 +278,7 @@ fn runaway_recursion_is_an_error_not_a_crash() {
 
 #[test]
 fn unsupported_features_are_named_not_syntax_errors() {
-    let out = parse_text(
-        "ovus { 1, 0.5 } sphere { 0, 1 }",
-        "t.pov",
-        ParseOptions::default(),
-    );
+    let out = parse_text("ovus { 1, 0.5 } sphere { 0, 1 }", "t.pov", ParseOptions::default());
     let scene = out.result.expect("valid scene");
     assert_eq!(scene.objects.len(), 1);
     assert_eq!(out.unsupported.len(), 1);

@@ -266,6 +266,24 @@ impl Tracer<'_> {
         sum
     }
 
+    /// The light of light `index` reaching a media sample at `h` (after
+    /// attenuation and shadows) and the direction to it, or None.
+    pub(super) fn light_at(&mut self, index: usize, h: DVec3, stack: &InteriorStack) -> Option<(Rgb, DVec3)> {
+        let scene = self.scene;
+        let light = &scene.lights[index];
+        let (l, dist) = light_ray(light, h, DVec3::ZERO);
+        let lc = light.colour * attenuation(light, h, l, dist) as f32;
+        if lc.is_near_zero(1e-10) {
+            return None;
+        }
+        let lc = if light.casts_shadows() {
+            self.light_shadow(index, light, h, l, dist, lc, stack)
+        } else {
+            lc
+        };
+        (!lc.is_near_zero(1e-10)).then_some((lc, l))
+    }
+
     /// The light colour `lc` after the shadow test along the centre ray
     /// `(l, dist)`, or over the area grid.
     #[allow(clippy::too_many_arguments)]
@@ -424,14 +442,38 @@ impl Tracer<'_> {
                 }
             }
         }
-        let fogged = light.media_attenuation && light.media_interaction && !self.scene.fogs.is_empty();
-        self.shadow_filter(p, l, limit, dist, lc, stack, fogged, (index, level))
+        let attenuated = light.media_attenuation && light.media_interaction;
+        let fogged = attenuated && !self.scene.fogs.is_empty();
+        let atmos = attenuated && !self.prepared.atmosphere.is_empty();
+        self.shadow_filter(p, l, limit, dist, lc, stack, (fogged, atmos), (index, level))
+    }
+
+    /// The atmosphere's media over `[0, depth]` of a shadow ray.
+    fn shadow_atmosphere(&mut self, ray: &Ray, depth: f64, colour: &mut Rgb, inside: &InteriorStack) {
+        let prepared = self.prepared;
+        let medias: Vec<&super::media::MediaInfo> = prepared.atmosphere.iter().collect();
+        let mut t = 0.0;
+        self.compute_media(&medias, ray, depth, colour, &mut t, true, inside);
+    }
+
+    /// The media of the interiors a shadow ray runs through, up to `depth`.
+    fn shadow_interior_media(&mut self, ray: &Ray, depth: f64, colour: &mut Rgb, inside: &InteriorStack) {
+        if inside.depth() == 0 || !inside.is_hollow(&self.prepared.interior_hollow) {
+            return;
+        }
+        let medias = self.interior_media(inside);
+        if !medias.is_empty() {
+            let mut t = 0.0;
+            self.compute_media(&medias, ray, depth, colour, &mut t, true, inside);
+        }
     }
 
     /// The light colour arriving at `p` along the shadow ray towards the
     /// light `dist` away (blockers counted up to `limit`): stopped by
     /// opaque objects, filtered by transparent ones, and dimmed by fog
-    /// along hollow stretches when `fogged`.
+    /// along hollow stretches by fog and the atmosphere's media when the
+    /// light is attenuated by them (`fogged`, `atmos`); interior media dim
+    /// it always.
     #[allow(clippy::too_many_arguments)]
     fn shadow_filter(
         &mut self,
@@ -441,7 +483,7 @@ impl Tracer<'_> {
         dist: f64,
         lc: Rgb,
         stack: &InteriorStack,
-        fogged: bool,
+        (fogged, atmos): (bool, bool),
         cache_slot: (usize, usize),
     ) -> Rgb {
         let prepared = self.prepared;
@@ -462,8 +504,13 @@ impl Tracer<'_> {
                 remaining,
                 &mut self.scratch,
             ) else {
-                if fogged && to_light > SHADOW_TOLERANCE && inside.is_hollow(&prepared.interior_hollow) {
-                    colour *= self.fog_transmittance(&ray, to_light);
+                if to_light > SHADOW_TOLERANCE && inside.is_hollow(&prepared.interior_hollow) {
+                    if atmos {
+                        self.shadow_atmosphere(&ray, to_light, &mut colour, &inside);
+                    }
+                    if fogged {
+                        colour *= self.fog_transmittance(&ray, to_light);
+                    }
                 }
                 return colour;
             };
@@ -492,8 +539,14 @@ impl Tracer<'_> {
                 }),
                 None => texture_filter(prepared, &mat.texture, q, cos, interior.caustics),
             };
-            if fogged && !colour.is_near_zero(1e-10) && inside.is_hollow(&prepared.interior_hollow) {
-                colour *= self.fog_transmittance(&ray, hit.t);
+            self.shadow_interior_media(&ray, hit.t, &mut colour, &inside);
+            if !colour.is_near_zero(1e-10) && inside.is_hollow(&prepared.interior_hollow) {
+                if atmos {
+                    self.shadow_atmosphere(&ray, hit.t, &mut colour, &inside);
+                }
+                if fogged {
+                    colour *= self.fog_transmittance(&ray, hit.t);
+                }
             }
             if inside.contains(mat.interior) {
                 if interior.fade_power > 0.0 && interior.fade_distance.abs() > 1e-10 {

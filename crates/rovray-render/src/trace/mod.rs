@@ -5,6 +5,7 @@
 
 mod atmosphere;
 mod lighting;
+pub mod media;
 
 use crate::interior::InteriorStack;
 use crate::intersect::{closest_hit, inside, Hit, Scratch};
@@ -137,6 +138,8 @@ pub struct Tracer<'a> {
     /// fully, for shadow rays from first hits and from deeper ones. It is
     /// tested first, with the general (smaller) minimum distance.
     shadow_cache: Vec<[Option<u32>; 2]>,
+    /// Position in the media's own random sequence.
+    media_random_index: usize,
 }
 
 /// 1 − f − t (3.7) or the legacy formula.
@@ -181,6 +184,7 @@ impl<'a> Tracer<'a> {
             light_caches: Vec::new(),
             depth: 0,
             shadow_cache: vec![[None; 2]; scene.lights.len()],
+            media_random_index: 0,
         }
     }
 
@@ -239,17 +243,33 @@ impl<'a> Tracer<'a> {
             f64::INFINITY,
             &mut self.scratch,
         );
+        let hollow = stack.is_hollow(&self.prepared.interior_hollow);
         let (mut colour, depth) = match hit {
-            Some(hit) => (self.surface_colour(ray, kind, &hit, level, weight, stack), hit.t),
+            Some(hit) => {
+                let mut c = self.surface_colour(ray, kind, &hit, level, weight, stack);
+                // The media of the interiors the ray runs through, up to the hit.
+                if stack.depth() > 0 && hollow {
+                    let medias = self.interior_media(stack);
+                    if !medias.is_empty() {
+                        self.compute_media(&medias, ray, hit.t, &mut c.rgb, &mut c.t, false, stack);
+                    }
+                }
+                (c, hit.t)
+            }
             None => {
                 let alpha = self.alpha && kind != RayKind::Reflection;
                 (self.sky_colour(ray.direction, alpha), atmosphere::MISS_DEPTH)
             }
         };
         let scene = self.scene;
-        if (!scene.rainbows.is_empty() || !scene.fogs.is_empty()) && stack.is_hollow(&self.prepared.interior_hollow) {
+        if hollow {
             if !scene.rainbows.is_empty() {
                 self.apply_rainbows(ray, depth, &mut colour);
+            }
+            let prepared = self.prepared;
+            if !prepared.atmosphere.is_empty() {
+                let medias: Vec<&media::MediaInfo> = prepared.atmosphere.iter().collect();
+                self.compute_media(&medias, ray, depth, &mut colour.rgb, &mut colour.t, false, stack);
             }
             if !scene.fogs.is_empty() {
                 self.apply_fogs(ray, depth, &mut colour);

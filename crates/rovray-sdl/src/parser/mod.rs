@@ -21,6 +21,7 @@ mod image;
 mod isosurface;
 mod light;
 mod material;
+mod media;
 mod mesh;
 mod objects;
 mod patch;
@@ -155,6 +156,8 @@ pub struct Parser {
     /// `global_settings { noise_generator }`, if given.
     noise_generator: Option<u8>,
     assumed_gamma_seen: bool,
+    /// A media `density { }` is being parsed: patterns default to the grey map.
+    in_density: bool,
     warnings: Vec<Diagnostic>,
     unsupported: Vec<Diagnostic>,
     /// `seed()` streams.
@@ -231,6 +234,7 @@ impl Parser {
             camera_seen: false,
             noise_generator: None,
             assumed_gamma_seen: false,
+            in_density: false,
             warnings: Vec::new(),
             unsupported: Vec::new(),
             random_streams: Vec::new(),

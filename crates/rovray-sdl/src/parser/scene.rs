@@ -117,7 +117,12 @@ impl Parser {
                 self.scene.rainbows.push(r);
                 Ok(())
             }
-            TokenKind::Keyword(k @ (Media | Photons | Radiosity)) => self.skip_unsupported_block(t, k.as_str()),
+            TokenKind::Keyword(Media) => {
+                let m = self.parse_media()?;
+                self.scene.atmosphere.push(m);
+                Ok(())
+            }
+            TokenKind::Keyword(k @ (Photons | Radiosity)) => self.skip_unsupported_block(t, k.as_str()),
             TokenKind::Keyword(MaxTraceLevel) => {
                 self.warn(t.span, "max_trace_level belongs in global_settings.");
                 self.scene.settings.max_trace_level = (self.parse_float()? as i64).clamp(1, 256) as u32;
@@ -217,7 +222,11 @@ impl Parser {
                 self.expect_open("material")?;
                 Value::Material(Rc::new(self.parse_material_body(crate::value::Material::default())?))
             }
-            Spline | Media | Density | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
+            Media => {
+                self.next()?;
+                Value::Media(Rc::new(self.parse_media()?))
+            }
+            Spline | Density | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

@@ -41,7 +41,9 @@ impl PigmentBuilder {
         b
     }
 
-    fn build(self) -> Pigment {
+    /// The pigment; `grey_default` gives patterns without a map the grey
+    /// ramp (media densities) instead of their pigment default.
+    fn build(self, grey_default: bool) -> Pigment {
         let Some(pattern) = self.pattern else {
             return Pigment::Solid(self.solid);
         };
@@ -54,7 +56,13 @@ impl PigmentBuilder {
                 map,
             };
         }
-        let map = self.colour_map.unwrap_or_else(|| default_colour_map(&pattern.kind));
+        let map = self.colour_map.unwrap_or_else(|| {
+            if grey_default {
+                default_colour_map(&PatternKind::Plain)
+            } else {
+                default_colour_map(&pattern.kind)
+            }
+        });
         Pigment::Colours {
             pattern: Box::new(pattern),
             map,
@@ -187,7 +195,7 @@ impl Parser {
         loop {
             let t = self.next()?;
             match t.kind {
-                TokenKind::Punct(p) if p == end => return Ok(b.build()),
+                TokenKind::Punct(p) if p == end => return Ok(b.build(self.in_density)),
                 TokenKind::Keyword(k) if is_transform_keyword(k) => {
                     let (_, tr) = self.parse_transform_statement(t)?;
                     if let Some(p) = &mut b.pattern {
@@ -201,7 +209,9 @@ impl Parser {
                         _ => return self.err(t.span, "Cannot use color_map with this pattern type."),
                     }
                 }
-                TokenKind::Keyword(Keyword::PigmentMap) => {
+                TokenKind::Keyword(k @ (Keyword::PigmentMap | Keyword::DensityMap))
+                    if k == Keyword::PigmentMap || self.in_density =>
+                {
                     let map = self.parse_pigment_map()?;
                     match &b.pattern {
                         Some(p) if list_size(&p.kind) == 0 => b.pigment_map = Some(map),
@@ -916,7 +926,10 @@ impl Parser {
                     i.dispersion_samples = (self.parse_float()? as i64).max(2) as u32
                 }
                 TokenKind::Keyword(Refraction) => i.old_refraction = self.parse_float()? as f32,
-                TokenKind::Keyword(Media) => return self.unsupported_value(t, "media"),
+                TokenKind::Keyword(Media) => {
+                    let m = self.parse_media()?;
+                    i.media.push(m);
+                }
                 _ => return self.no_matching("interior", t),
             }
         }

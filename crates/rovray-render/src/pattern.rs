@@ -366,6 +366,7 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
         }
         PatternKind::Fractal(f) => crate::fractal::value(f, p.x, p.y),
         PatternKind::Slope(sl) => slope(sl, p),
+        PatternKind::DensityFile(g) => density(g, p),
     }
 }
 
@@ -508,4 +509,42 @@ fn crackle(p: DVec3, c: &Crackle, gen: u8) -> f64 {
         })
         .collect();
     (c.form.x * d[0] + c.form.y * d[1] + c.form.z * d[2]).clamp(0.0, 1.0)
+}
+
+/// `density_file`: the voxel value at `p` in the unit cube (0 outside).
+fn density(g: &rovray_scene::DensityGrid, p: DVec3) -> f64 {
+    if !(0.0..1.0).contains(&p.x) || !(0.0..1.0).contains(&p.y) || !(0.0..1.0).contains(&p.z) {
+        return 0.0;
+    }
+    let [sx, sy, sz] = g.size;
+    let at = |x: usize, y: usize, z: usize| g.values[(z * sy + y) * sx + x];
+    match g.interpolate {
+        1 => {
+            let axis = |v: f64, s: usize| {
+                let vv = v * s as f64;
+                let i = vv as usize;
+                (i, (i + 1) % s, vv - vv.floor())
+            };
+            let (x1, x2, fx) = axis(p.x, sx);
+            let (y1, y2, fy) = axis(p.y, sy);
+            let (z1, z2, fz) = axis(p.z, sz);
+            let lerp = |a: f64, b: f64, t: f64| a * (1.0 - t) + b * t;
+            let y_lo = lerp(
+                lerp(at(x1, y1, z1), at(x2, y1, z1), fx),
+                lerp(at(x1, y2, z1), at(x2, y2, z1), fx),
+                fy,
+            );
+            let y_hi = lerp(
+                lerp(at(x1, y1, z2), at(x2, y1, z2), fx),
+                lerp(at(x1, y2, z2), at(x2, y2, z2), fx),
+                fy,
+            );
+            lerp(y_lo, y_hi, fz)
+        }
+        _ => at(
+            (p.x * sx as f64) as usize,
+            (p.y * sy as f64) as usize,
+            (p.z * sz as f64) as usize,
+        ),
+    }
 }

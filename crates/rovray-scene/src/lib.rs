@@ -40,8 +40,8 @@ pub use mesh::{
 pub use object::{BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
 pub use patch::{BicubicPatch, JuliaAlgebra, JuliaFractal, JuliaFunction};
 pub use pattern::{
-    BlackHole, BlendMap, Crackle, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Slope, Turbulence, Warp,
-    Wave,
+    BlackHole, BlendMap, Crackle, DensityGrid, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Slope,
+    Turbulence, Warp, Wave,
 };
 pub use scene::Scene;
 pub use services::RenderServices;

@@ -126,6 +126,8 @@ pub enum PatternKind {
     BumpMap(std::sync::Arc<crate::ImageMap>),
     /// `mandel`, `julia`, `magnet`.
     Fractal(Box<Fractal>),
+    /// `density_file df3 "file"`: a voxel grid in the unit cube.
+    DensityFile(std::sync::Arc<DensityGrid>),
     /// `slope`: the surface normal's angle to a direction, optionally
     /// mixed with the altitude along another.
     Slope(Box<Slope>),
@@ -244,6 +246,17 @@ pub struct BlackHole {
     pub repeat: Option<DVec3>,
     /// `turbulence <v>`: random centre offsets per tile (with repeat).
     pub uncertainty: Option<DVec3>,
+}
+
+/// The voxels of a `density_file`, x fastest, then y, then z.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DensityGrid {
+    /// Voxels along x, y and z.
+    pub size: [usize; 3],
+    /// Values scaled to [0, 1].
+    pub values: Vec<f64>,
+    /// `interpolate` 0 (none) or 1 (trilinear, wrapping at the far side).
+    pub interpolate: u8,
 }
 
 /// The settings of a `slope` pattern.

@@ -145,7 +145,7 @@ impl Parser {
     }
 
     /// A data file name for reading: the working folder, then the library paths.
-    fn locate_data_file(&self, name: &str) -> PathBuf {
+    pub(super) fn locate_data_file(&self, name: &str) -> PathBuf {
         let p = PathBuf::from(name);
         if p.is_absolute() {
             return p;

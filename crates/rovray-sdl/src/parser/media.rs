@@ -143,9 +143,9 @@ impl Parser {
         }
     }
 
-    /// `density { … }` (keyword read): a pigment body whose patterns default
-    /// to the grey ramp; an empty density is zero.
-    fn parse_density(&mut self) -> PResult<Pigment> {
+    /// `density { … }` (keyword read): a pigment body (with `density_map`
+    /// for `pigment_map`); an empty density is zero.
+    pub(super) fn parse_density(&mut self) -> PResult<Pigment> {
         self.expect_open("density")?;
         let t = self.next()?;
         let base = match t.kind {

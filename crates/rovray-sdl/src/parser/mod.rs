@@ -156,7 +156,7 @@ pub struct Parser {
     /// `global_settings { noise_generator }`, if given.
     noise_generator: Option<u8>,
     assumed_gamma_seen: bool,
-    /// A media `density { }` is being parsed: patterns default to the grey map.
+    /// A media `density { }` is being parsed (`density_map` is allowed).
     in_density: bool,
     warnings: Vec<Diagnostic>,
     unsupported: Vec<Diagnostic>,

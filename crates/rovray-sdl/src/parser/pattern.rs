@@ -149,6 +149,7 @@ impl Parser {
             BumpMap => PatternKind::BumpMap(std::sync::Arc::new(
                 self.parse_image_block(t, super::image::ImageUse::Values)?.0,
             )),
+            DensityFile => PatternKind::DensityFile(std::sync::Arc::new(self.density_file()?)),
             Slope => PatternKind::Slope(std::boxed::Box::new(self.slope_pattern(t)?)),
             Spiral1 => PatternKind::Spiral1(self.parse_float()? as i16 as i32),
             Spiral2 => PatternKind::Spiral2(self.parse_float()? as i16 as i32),
@@ -344,6 +345,31 @@ impl Parser {
             altitude: altitude.filter(|_| alt_len > 0.0).map(|(a, r)| (unit(a), r)),
             weights: (w, 1.0 - w),
         })
+    }
+
+    /// `density_file df3 "file" [interpolate n]` (keyword read).
+    fn density_file(&mut self) -> PResult<rovray_scene::DensityGrid> {
+        let t = self.next()?;
+        if !t.is_kw(Keyword::Df3) {
+            return self.expected("'df3'", t);
+        }
+        let span = self.peek()?.span;
+        let name = self.parse_string()?;
+        let path = self.locate_data_file(&name);
+        self.access
+            .check_read(&path)
+            .map_err(|m| self.diag(Diagnostic::error(span, m)))?;
+        let bytes = std::fs::read(&path)
+            .map_err(|e| self.diag(Diagnostic::error(span, format!("Cannot open density file {name}: {e}"))))?;
+        let grid = read_df3(&bytes).ok_or_else(|| self.diag(Diagnostic::error(span, "Cannot read density file.")))?;
+        let mut grid = grid;
+        if let Some(kw) = self.accept_kw(Keyword::Interpolate)? {
+            grid.interpolate = (self.parse_float()? as i64).rem_euclid(10) as u8;
+            if grid.interpolate >= 2 {
+                return Err(self.diag(Diagnostic::unsupported(kw.span, "density_file tricubic interpolation")));
+            }
+        }
+        Ok(grid)
     }
 
     /// A `<u, v>` pair (a vector's first two components).
@@ -587,4 +613,34 @@ impl Parser {
         }
         b.repeat = Some(r);
     }
+}
+
+/// A df3 file: three big-endian sizes, then 8-, 16- or 32-bit big-endian
+/// voxels (the width follows from the file size).
+fn read_df3(bytes: &[u8]) -> Option<rovray_scene::DensityGrid> {
+    let be16 = |i: usize| Some(u16::from_be_bytes([*bytes.get(i)?, *bytes.get(i + 1)?]) as usize);
+    let size = [be16(0)?, be16(2)?, be16(4)?];
+    let n = size[0] * size[1] * size[2];
+    if n == 0 {
+        return None;
+    }
+    let data = &bytes[6..];
+    let width = data.len() / n;
+    let values = match width {
+        1 => data[..n].iter().map(|&v| v as f64 / 255.0).collect(),
+        2 => data[..2 * n]
+            .chunks_exact(2)
+            .map(|c| u16::from_be_bytes([c[0], c[1]]) as f64 / 65535.0)
+            .collect(),
+        w if w >= 4 => data[..4 * n]
+            .chunks_exact(4)
+            .map(|c| u32::from_be_bytes([c[0], c[1], c[2], c[3]]) as f64 / 4294967295.0)
+            .collect(),
+        _ => return None,
+    };
+    Some(rovray_scene::DensityGrid {
+        size,
+        values,
+        interpolate: 0,
+    })
 }

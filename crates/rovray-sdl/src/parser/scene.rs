@@ -226,7 +226,11 @@ impl Parser {
                 self.next()?;
                 Value::Media(Rc::new(self.parse_media()?))
             }
-            Spline | Density | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
+            Density => {
+                self.next()?;
+                Value::Pigment(Rc::new(self.parse_density()?))
+            }
+            Spline | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

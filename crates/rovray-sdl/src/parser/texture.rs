@@ -41,9 +41,8 @@ impl PigmentBuilder {
         b
     }
 
-    /// The pigment; `grey_default` gives patterns without a map the grey
-    /// ramp (media densities) instead of their pigment default.
-    fn build(self, grey_default: bool) -> Pigment {
+    /// The pigment (patterns without a map get their default one).
+    fn build(self) -> Pigment {
         let Some(pattern) = self.pattern else {
             return Pigment::Solid(self.solid);
         };
@@ -56,13 +55,7 @@ impl PigmentBuilder {
                 map,
             };
         }
-        let map = self.colour_map.unwrap_or_else(|| {
-            if grey_default {
-                default_colour_map(&PatternKind::Plain)
-            } else {
-                default_colour_map(&pattern.kind)
-            }
-        });
+        let map = self.colour_map.unwrap_or_else(|| default_colour_map(&pattern.kind));
         Pigment::Colours {
             pattern: Box::new(pattern),
             map,
@@ -195,7 +188,7 @@ impl Parser {
         loop {
             let t = self.next()?;
             match t.kind {
-                TokenKind::Punct(p) if p == end => return Ok(b.build(self.in_density)),
+                TokenKind::Punct(p) if p == end => return Ok(b.build()),
                 TokenKind::Keyword(k) if is_transform_keyword(k) => {
                     let (_, tr) = self.parse_transform_statement(t)?;
                     if let Some(p) = &mut b.pattern {

@@ -100,6 +100,7 @@ pub(super) fn is_pattern_modifier(k: Keyword) -> bool {
             | Exponent
             | Interior
             | Exterior
+            | Interpolate
     )
 }
 
@@ -262,6 +263,16 @@ impl Parser {
                     *c1 = v;
                 }
             }
+            Interpolate => {
+                let n = (self.parse_float()? as i64).rem_euclid(10) as u8;
+                let PatternKind::DensityFile(g) = &mut p.kind else {
+                    return self.no_matching("pattern", t);
+                };
+                if n >= 2 {
+                    return Err(self.diag(Diagnostic::unsupported(t.span, "density_file tricubic interpolation")));
+                }
+                std::sync::Arc::make_mut(g).interpolate = n;
+            }
             Exponent | Interior | Exterior => {
                 let PatternKind::Fractal(f) = &mut p.kind else {
                     return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str())));
@@ -347,7 +358,7 @@ impl Parser {
         })
     }
 
-    /// `density_file df3 "file" [interpolate n]` (keyword read).
+    /// `density_file df3 "file"` (keyword read; `interpolate` is a modifier).
     fn density_file(&mut self) -> PResult<rovray_scene::DensityGrid> {
         let t = self.next()?;
         if !t.is_kw(Keyword::Df3) {
@@ -361,15 +372,7 @@ impl Parser {
             .map_err(|m| self.diag(Diagnostic::error(span, m)))?;
         let bytes = std::fs::read(&path)
             .map_err(|e| self.diag(Diagnostic::error(span, format!("Cannot open density file {name}: {e}"))))?;
-        let grid = read_df3(&bytes).ok_or_else(|| self.diag(Diagnostic::error(span, "Cannot read density file.")))?;
-        let mut grid = grid;
-        if let Some(kw) = self.accept_kw(Keyword::Interpolate)? {
-            grid.interpolate = (self.parse_float()? as i64).rem_euclid(10) as u8;
-            if grid.interpolate >= 2 {
-                return Err(self.diag(Diagnostic::unsupported(kw.span, "density_file tricubic interpolation")));
-            }
-        }
-        Ok(grid)
+        read_df3(&bytes).ok_or_else(|| self.diag(Diagnostic::error(span, "Cannot read density file.")))
     }
 
     /// A `<u, v>` pair (a vector's first two components).

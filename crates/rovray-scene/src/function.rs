@@ -172,6 +172,8 @@ pub enum FunctionBody {
     Pigment(Box<Pigment>),
     /// `function { transform { … } }`: the transformed point (3 values).
     Transform(Box<Transform>),
+    /// `function { spline { … } }`: the spline at the first argument.
+    Spline(Box<crate::Spline>),
 }
 
 /// A function value.
@@ -188,9 +190,10 @@ pub struct Function {
 impl Function {
     /// Number of values a call returns (1 for float functions).
     pub fn result_size(&self) -> usize {
-        match self.body {
+        match &self.body {
             FunctionBody::Pigment(_) => 5,
             FunctionBody::Transform(_) => 3,
+            FunctionBody::Spline(s) => s.terms as usize,
             _ => 1,
         }
     }

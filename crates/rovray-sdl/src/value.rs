@@ -176,6 +176,8 @@ pub enum Value {
     Rainbow(Rc<rovray_scene::Rainbow>),
     /// An array.
     Array(Rc<Array>),
+    /// A spline (`spline { … }`), called as `S(t)`.
+    Spline(Rc<rovray_scene::Spline>),
     /// A macro.
     Macro(Rc<MacroDef>),
     /// A value of a kind rovray does not evaluate yet (`normal`, `function`,
@@ -207,6 +209,7 @@ impl Value {
             Value::Rainbow(_) => "rainbow",
             Value::Array(_) => "array",
             Value::Macro(_) => "macro",
+            Value::Spline(_) => "spline",
             Value::Unsupported(_) => "unsupported value",
         }
     }

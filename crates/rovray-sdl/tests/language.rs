@@ -206,6 +206,52 @@ fn arrays() {
 }
 
 #[test]
+fn splines_interpolate_as_povray() {
+    // Values printed by POV-Ray 3.7.0.10 for the same spline.
+    let s = "#declare S = spline { cubic_spline 0, <0,0,0> 1, <1,2,3> 2, <4,1,0> 3, <2,2,2> 5, <0,1,7> }";
+    assert_eq!(
+        debug(&format!("{s} #debug vstr(3, S(1.1), \",\", 0, 4)")),
+        "1.2415,2.0125,2.9205"
+    );
+    assert_eq!(debug(&format!("{s} #debug vstr(3, S(-1), \",\", 0, 1)")), "1.0,2.0,3.0");
+    assert_eq!(
+        debug(&format!("{s} #debug vstr(3, S(3.9, natural_spline), \",\", 0, 6)")),
+        "0.439808,2.147741,4.580096"
+    );
+    assert_eq!(
+        debug(&format!("{s} #debug vstr(3, S(4.6, quadratic_spline), \",\", 0, 6)")),
+        "0.186667,1.520000,5.893333"
+    );
+    assert_eq!(debug(&format!("{s} #debug str(S(0.5).y, 0, 1)")), "2.0");
+    // Keys sort; a float value is a 2-vector; missing components keep the
+    // previous entry's; `spline { S … }` extends a copy.
+    assert_eq!(
+        debug("#declare D = spline { 1, 2 0, 1 } #debug vstr(2, D(0.25), \",\", 0, 2)"),
+        "1.25,1.25"
+    );
+    assert_eq!(
+        debug("#declare M = spline { 0, 1 1, <1,2,3> 2, <4,5> } #debug vstr(3, M(1.5), \",\", 0, 2)"),
+        "2.50,3.50,3.00"
+    );
+    assert_eq!(
+        debug("#declare D = spline { 0, 1 1, 2 } #declare E = spline { D 2, 9 } #debug str(E(1.5).x, 0, 1)"),
+        "5.5"
+    );
+    assert_eq!(
+        debug("#declare F = function { spline { linear_spline 0, <0,0,0> 2, <2,4,6> } } #debug vstr(3, F(0.5), \",\", 0, 1)"),
+        "0.5,1.0,1.5"
+    );
+    assert_eq!(
+        error("#declare S = spline { linear_spline }"),
+        "Spline must have at least one entry."
+    );
+    assert_eq!(
+        error("#declare S = spline { 0, 1 1, 2 } #declare V = S(0.5, sphere);"),
+        "linear_spline, quadratic_spline, natural_spline, or cubic_spline expected."
+    );
+}
+
+#[test]
 fn directives_can_split_blocks() {
     let src = "#declare A = 1; #if (A) union { #else merge { #end sphere { 0, 1 } sphere { x, 1 } } #debug \"ok\"";
     assert_eq!(debug(src), "ok");

@@ -67,6 +67,7 @@ pub fn call(f: &Function, args: &[f64], ctx: &PatternContext) -> [f64; 5] {
             let q = t.point(p);
             [q.x, q.y, q.z, 0.0, 0.0]
         }
+        FunctionBody::Spline(s) => s.eval(args.first().copied().unwrap_or(0.0)),
     }
 }
 

@@ -318,6 +318,7 @@ impl Parser {
             TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
                 Some(Value::Num(n)) => Ok(n),
                 Some(Value::Function(f)) => self.function_call(&f, t),
+                Some(Value::Spline(s)) => self.spline_call(&s, true),
                 _ => self.expected("'numeric expression'", t),
             },
             TokenKind::Keyword(k) => self.keyword_primary(k, t),
@@ -327,6 +328,9 @@ impl Parser {
 
     /// `F(a, b, …)` in a scene expression: evaluated at once by the renderer.
     fn function_call(&mut self, f: &std::sync::Arc<rovray_scene::Function>, t: Tok) -> PResult<Num> {
+        if let rovray_scene::FunctionBody::Spline(s) = &f.body {
+            return self.spline_call(s, false);
+        }
         let Some(services) = self.options.services.clone() else {
             return Err(self.diag(crate::diagnostic::Diagnostic::unsupported(
                 t.span,
@@ -396,7 +400,7 @@ impl Parser {
         match t.kind {
             TokenKind::Number(_) => true,
             TokenKind::Punct(Punct::LParen | Punct::Plus | Punct::Minus | Punct::Bang | Punct::Lt) => true,
-            TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(_))),
+            TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(_) | Value::Spline(_))),
             TokenKind::Keyword(k) => super::functions::is_numeric_keyword(k),
             _ => false,
         }
@@ -476,6 +480,14 @@ impl Parser {
                         return self.numeric_rvalue();
                     }
                     Ok((Value::Function(f), false))
+                }
+                // `S(t)` is a call; `S` alone copies the spline.
+                Some(Value::Spline(s)) => {
+                    if self.with_directives_blocked(|p| p.peek())?.is(Punct::LParen) {
+                        self.unget(t);
+                        return self.numeric_rvalue();
+                    }
+                    Ok((Value::Spline(s), false))
                 }
                 Some(v) => Ok((v, false)),
             },

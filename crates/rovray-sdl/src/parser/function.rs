@@ -277,7 +277,19 @@ impl Parser {
                 self.next()?;
                 FunctionBody::Transform(Box::new(self.parse_transform_value()?))
             }
-            Some(Keyword::Spline) => return Err(self.diag(Diagnostic::unsupported(t.span, "spline functions"))),
+            Some(Keyword::Spline) => {
+                if !params.is_empty() {
+                    return self.err(t.span, "Function parameters for spline functions are not allowed.");
+                }
+                self.next()?;
+                let spline = self.parse_spline()?;
+                self.expect(Punct::RBrace)?;
+                return Ok(Some(Function {
+                    arity: 1,
+                    registers: [Some(0), None, None],
+                    body: FunctionBody::Spline(Box::new(spline)),
+                }));
+            }
             _ => return Ok(None),
         };
         self.expect(Punct::RBrace)?;

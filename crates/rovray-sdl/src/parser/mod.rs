@@ -28,6 +28,7 @@ mod patch;
 mod pattern;
 mod scene;
 mod settings;
+mod spline;
 mod stream;
 mod sweeps;
 mod text;
@@ -158,6 +159,8 @@ pub struct Parser {
     assumed_gamma_seen: bool,
     /// A media `density { }` is being parsed (`density_map` is allowed).
     in_density: bool,
+    /// A spline was declared (POV-Ray warns about the experimental feature).
+    uses_splines: bool,
     warnings: Vec<Diagnostic>,
     unsupported: Vec<Diagnostic>,
     /// `seed()` streams.
@@ -235,6 +238,7 @@ impl Parser {
             noise_generator: None,
             assumed_gamma_seen: false,
             in_density: false,
+            uses_splines: false,
             warnings: Vec::new(),
             unsupported: Vec::new(),
             random_streams: Vec::new(),

@@ -43,6 +43,13 @@ impl Parser {
         let mut scene = std::mem::take(&mut self.scene);
         scene.version = self.version;
         scene.settings.noise_generator = self.effective_noise_generator();
+        if self.uses_splines {
+            self.warn(
+                rovray_scene::Span::default(),
+                "This rendering uses the following experimental feature(s): spline. The design and implementation \
+                 of these features is likely to change in future versions of POV-Ray.",
+            );
+        }
         if scene.objects.is_empty() && scene.lights.is_empty() && self.unsupported.is_empty() {
             self.warn(rovray_scene::Span::default(), "No objects in scene.");
         }
@@ -230,7 +237,11 @@ impl Parser {
                 self.next()?;
                 Value::Pigment(Rc::new(self.parse_density()?))
             }
-            Spline | PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
+            Spline => {
+                self.next()?;
+                Value::Spline(Rc::new(self.parse_spline()?))
+            }
+            PigmentMap | NormalMap | TextureMap | SlopeMap | DensityMap => {
                 self.next()?;
                 return self.unsupported_value(t, k.as_str());
             }

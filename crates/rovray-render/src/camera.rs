@@ -1,6 +1,6 @@
 //! Camera rays for sample positions, as POV-Ray generates them for each
 //! projection (perspective, orthographic, fisheye, ultra_wide_angle,
-//! omnimax, panoramic, cylinder 1–4, spherical).
+//! omnimax, panoramic, cylinder 1–4, spherical, mesh).
 
 use crate::pattern::PatternContext;
 use crate::ray::Ray;
@@ -59,7 +59,7 @@ impl<'a> CameraRays<'a> {
     pub fn single_origin(&self) -> bool {
         !matches!(
             self.camera.projection,
-            Projection::Orthographic | Projection::Cylinder(3) | Projection::Cylinder(4)
+            Projection::Orthographic | Projection::Cylinder(3) | Projection::Cylinder(4) | Projection::Mesh
         )
     }
 
@@ -69,6 +69,14 @@ impl<'a> CameraRays<'a> {
     pub fn ray(&self, x: f64, y: f64) -> Option<Ray> {
         let (origin, dir, epoint) = self.project(x, y)?;
         Some(Ray::new(origin, self.finish_direction(normalise(dir), epoint)))
+    }
+
+    /// Ray `number` of a mesh camera's sample at `(x, y)`, or None where
+    /// that ray has no face.
+    pub fn mesh_ray(&self, mesh: &rovray_scene::MeshCamera, x: f64, y: f64, number: usize) -> Option<Ray> {
+        let size = (self.width, self.height);
+        let (origin, dir) = crate::mesh_camera::face_ray(mesh, self.camera, x, y, size, number)?;
+        Some(Ray::new(origin, self.finish_direction(normalise(dir), (0.0, 0.0))))
     }
 
     /// Sample `number`'s ray through the lens of a focal-blurred camera.
@@ -196,6 +204,8 @@ impl<'a> CameraRays<'a> {
                 let d = ur * (phi.cos() * theta.sin()) + uu * (phi.sin() * theta.sin()) + ud * theta.cos();
                 (c.location, d, (phi, theta))
             }
+            // Mesh cameras shoot several rays per sample (`mesh_ray`).
+            Projection::Mesh => return None,
             Projection::Spherical => {
                 let v1 = b * ((c.v_angle / 360.0) * (2.0 * PI));
                 let h1 = a * ((c.angle / 360.0) * (2.0 * PI));

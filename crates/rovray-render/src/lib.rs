@@ -13,6 +13,7 @@ mod image_map;
 mod interior;
 mod intersect;
 mod jitter;
+mod mesh_camera;
 mod noise;
 mod normal;
 pub mod output;
@@ -120,6 +121,16 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
                     x,
                     y,
                     |x, y, n| cam.blurred_ray(blur, x, y, n),
+                    |ray| {
+                        let stack = tracer.containing_interiors(ray.origin);
+                        tracer.trace_camera_ray(ray, &stack)
+                    },
+                );
+            }
+            if let Some(mesh) = &scene.camera.mesh {
+                return mesh_camera::sample(
+                    mesh,
+                    |n| cam.mesh_ray(mesh, x, y, n),
                     |ray| {
                         let stack = tracer.containing_interiors(ray.origin);
                         tracer.trace_camera_ray(ray, &stack)

@@ -23,6 +23,8 @@ pub enum Projection {
     Cylinder(u8),
     /// `spherical`: longitude and latitude over the image.
     Spherical,
+    /// `mesh_camera`: rays start on the faces of meshes ([`Camera::mesh`]).
+    Mesh,
 }
 
 /// The final camera.
@@ -48,6 +50,21 @@ pub struct Camera {
     pub normal: Option<crate::Normal>,
     /// Focal blur (`aperture` and `blur_samples`), if on.
     pub focal_blur: Option<FocalBlur>,
+    /// The meshes of a `mesh_camera`.
+    pub mesh: Option<std::sync::Arc<MeshCamera>>,
+}
+
+/// `mesh_camera { rays distribution mesh … }`: each pixel's rays start at
+/// mesh faces and leave along the face normals.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MeshCamera {
+    /// Rays traced (and averaged) per pixel sample.
+    pub rays_per_pixel: usize,
+    /// How pixels map to faces: 0 one mesh per ray, 1 faces of all meshes
+    /// in sequence, 2 meshes side by side, 3 by the faces' uv coordinates.
+    pub distribution: u8,
+    /// The meshes with their transformations.
+    pub meshes: Vec<(std::sync::Arc<crate::MeshData>, Option<crate::Transform>)>,
 }
 
 /// Focal blur settings.
@@ -80,6 +97,7 @@ impl Default for Camera {
             v_angle: 180.0,
             normal: None,
             focal_blur: None,
+            mesh: None,
         }
     }
 }

@@ -27,7 +27,7 @@ mod transform;
 mod version;
 
 pub use atmosphere::{Fog, FogKind, Rainbow, SkySphere};
-pub use camera::{Camera, FocalBlur, Projection};
+pub use camera::{Camera, FocalBlur, MeshCamera, Projection};
 pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
 pub use function::{Expr, Function, FunctionBody, Member, Op1, Op2};
 pub use glyph::{Glyph, GlyphSegment};

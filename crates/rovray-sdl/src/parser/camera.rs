@@ -4,7 +4,6 @@
 use super::stream::Tok;
 use super::transform::is_transform_keyword;
 use super::{PResult, Parser};
-use crate::diagnostic::Diagnostic;
 use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::value::Value;
@@ -31,6 +30,7 @@ struct CameraSpec {
     confidence: f64,
     variance: f64,
     focal_point: Option<DVec3>,
+    mesh: Option<std::sync::Arc<rovray_scene::MeshCamera>>,
 }
 
 impl Default for CameraSpec {
@@ -55,6 +55,7 @@ impl Default for CameraSpec {
             confidence: 0.9,
             variance: 1.0 / 10000.0,
             focal_point: None,
+            mesh: None,
         }
     }
 }
@@ -109,7 +110,8 @@ impl Parser {
                     s.projection = Projection::Cylinder(n as u8);
                 }
                 MeshCamera => {
-                    return Err(self.diag(Diagnostic::unsupported(t.span, &format!("the {} camera", k.as_str()))))
+                    s.projection = Projection::Mesh;
+                    s.mesh = Some(std::sync::Arc::new(self.parse_mesh_camera(t)?));
                 }
                 Location => s.location = self.parse_vector()?,
                 Direction => s.direction = self.parse_vector()?,
@@ -207,6 +209,7 @@ impl Parser {
             v_angle: s.v_angle.unwrap_or(defaults.v_angle),
             normal: s.normal,
             focal_blur: None,
+            mesh: s.mesh,
         };
         let planar = matches!(s.projection, Projection::Perspective | Projection::Orthographic);
         // POV-Ray's focal distance without focal_point: 1 unless an angle

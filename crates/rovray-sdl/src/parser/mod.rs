@@ -23,6 +23,7 @@ mod light;
 mod material;
 mod media;
 mod mesh;
+mod mesh_camera;
 mod objects;
 mod patch;
 mod pattern;

@@ -22,6 +22,21 @@ pub struct Material {
     pub flags: ObjectFlags,
     /// No layer can let light through: shadows stop at once.
     pub opaque: bool,
+    /// The light group whose lights illuminate the object (0: none).
+    pub light_group: u32,
+}
+
+impl Material {
+    /// Whether `light` illuminates objects of this material: global lights
+    /// unless the object's light group turned them off, group lights only
+    /// inside their group.
+    pub fn lit_by(&self, light: &rovray_scene::LightSource) -> bool {
+        if light.group == 0 {
+            !self.flags.no_global_lights
+        } else {
+            light.group == self.light_group
+        }
+    }
 }
 
 /// A primitive with its placement and material.
@@ -244,6 +259,7 @@ impl Builder {
                     interior,
                     flags: o.flags,
                     opaque,
+                    light_group: o.light_group,
                 });
                 let inverse = o.flags.inverse;
                 let bounds = if inverse { None } else { prim.bounds(transform.as_ref()) };

@@ -78,6 +78,8 @@ pub struct LightSource {
     /// Light only reaches points through this object.
     pub projected_through: Option<Box<Object>>,
     /// Where the light was written.
+    /// The light group the light belongs to (0: a global light).
+    pub group: u32,
     pub span: Span,
 }
 
@@ -102,6 +104,7 @@ impl LightSource {
             media_interaction: true,
             looks_like: None,
             projected_through: None,
+            group: 0,
             span,
         }
     }

@@ -22,6 +22,10 @@ pub struct Csg {
     pub op: CsgOp,
     /// Children in written order.
     pub children: Vec<Object>,
+    /// A `light_group`: Some(`global_lights`). Its lights illuminate only
+    /// its objects, which see the scene's other lights only with
+    /// `global_lights on`.
+    pub light_group: Option<bool>,
 }
 
 /// The geometry of an object.
@@ -257,6 +261,9 @@ pub struct ObjectFlags {
     pub hollow: Option<bool>,
     /// `double_illuminate`: lit from both sides.
     pub double_illuminate: bool,
+    /// In a light group without `global_lights`: lit only by the group's
+    /// lights.
+    pub no_global_lights: bool,
 }
 
 /// A transformation statement, so shapes can absorb simple ones exactly as
@@ -294,6 +301,10 @@ pub struct Object {
     /// `bounded_by`: a ray must hit (or start inside) every one of these
     /// for the object to be tested at all.
     pub bound: Vec<Object>,
+    /// The innermost light group holding the object (0: none; set by
+    /// lowering): only that group's lights illuminate it, besides the
+    /// global lights.
+    pub light_group: u32,
     /// Where the object was written.
     pub span: Span,
 }
@@ -310,6 +321,7 @@ impl Object {
             flags: ObjectFlags::default(),
             clip: Vec::new(),
             bound: Vec::new(),
+            light_group: 0,
             span,
         }
     }

@@ -245,7 +245,9 @@ impl<'a> Tracer<'a> {
         let mut lights = Vec::new();
         if !shadow {
             for (i, l) in self.scene.lights.iter().enumerate() {
-                if !l.media_interaction || l.kind == LightKind::Fill {
+                // Light-group lights are not matched to the media of their
+                // group's objects: media scatter the global lights only.
+                if !l.media_interaction || l.kind == LightKind::Fill || l.group != 0 {
                     continue;
                 }
                 let span = match l.kind {

@@ -459,8 +459,15 @@ impl<'a> Tracer<'a> {
                     irid_wavelength: settings.irid_wavelength,
                     noise_generator: settings.noise_generator,
                 };
-                for (index, light) in self.scene.lights.iter().enumerate() {
-                    local += self.light_contribution(index, light, &shading, stack, &mut light_cache);
+                // POV-Ray adds the global lights first, then the object's
+                // light-group lights.
+                let lights = &self.scene.lights;
+                let global = lights.iter().enumerate().filter(|(_, l)| l.group == 0);
+                let grouped = lights.iter().enumerate().filter(|(_, l)| l.group != 0);
+                for (index, light) in global.chain(grouped) {
+                    if mat.lit_by(light) {
+                        local += self.light_contribution(index, light, &shading, stack, &mut light_cache);
+                    }
                 }
             }
             result += local * fil;

@@ -162,6 +162,8 @@ pub struct Parser {
     in_density: bool,
     /// A spline was declared (POV-Ray warns about the experimental feature).
     uses_splines: bool,
+    /// Light groups numbered so far.
+    light_groups: u32,
     warnings: Vec<Diagnostic>,
     unsupported: Vec<Diagnostic>,
     /// `seed()` streams.
@@ -240,6 +242,7 @@ impl Parser {
             assumed_gamma_seen: false,
             in_density: false,
             uses_splines: false,
+            light_groups: 0,
             warnings: Vec::new(),
             unsupported: Vec::new(),
             random_streams: Vec::new(),

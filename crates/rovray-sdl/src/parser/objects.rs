@@ -70,6 +70,7 @@ impl Parser {
             Plane => self.parse_plane(t),
             Union | Composite => self.parse_csg(t, CsgOp::Union, false),
             Merge => self.parse_csg(t, CsgOp::Merge, false),
+            LightGroup => self.parse_csg(t, CsgOp::Union, false),
             Intersection => self.parse_csg(t, CsgOp::Intersection, false),
             Difference => self.parse_csg(t, CsgOp::Intersection, true),
             Object => self.parse_object_instance(t),
@@ -401,7 +402,15 @@ impl Parser {
         if children.len() < 2 {
             self.warn(kw.span, "Should have at least 2 objects in csg.");
         }
-        let obj = Object::new(Shape::Csg(Csg { op, children }), kw.span);
+        let light_group = kw.is_kw(Keyword::LightGroup).then_some(false);
+        let obj = Object::new(
+            Shape::Csg(Csg {
+                op,
+                children,
+                light_group,
+            }),
+            kw.span,
+        );
         self.finish_object(obj, kw, name)
     }
 
@@ -509,6 +518,13 @@ impl Parser {
                 NoReflection => obj.flags.no_reflection = self.optional_bool()?,
                 DoubleIlluminate => obj.flags.double_illuminate = self.optional_bool()?,
                 Hollow => obj.flags.hollow = Some(self.optional_bool()?),
+                GlobalLights => match &mut obj.shape {
+                    Shape::Csg(Csg {
+                        light_group: Some(global),
+                        ..
+                    }) => *global = self.optional_bool()?,
+                    _ => return self.no_matching(block, t),
+                },
                 NoRadiosity | Hierarchy => {
                     self.optional_bool()?;
                 }

@@ -154,7 +154,7 @@ impl Parser {
     /// the light sources inside it to the scene.
     fn add_object(&mut self, o: Object) {
         let default = Rc::new(self.defaults.texture());
-        let (object, lights) = lower_object(o, &default);
+        let (object, lights) = lower_object(o, &default, &mut self.light_groups);
         self.scene.lights.extend(lights);
         if let Some(object) = object {
             self.scene.objects.push(object);

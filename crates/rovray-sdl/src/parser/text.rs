@@ -67,6 +67,7 @@ impl Parser {
             Shape::Csg(Csg {
                 op: CsgOp::Union,
                 children,
+                light_group: None,
             }),
             kw.span,
         );

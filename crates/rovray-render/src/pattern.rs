@@ -150,6 +150,25 @@ thread_local! {
     static SURFACE: Cell<Option<(DVec3, DVec3)>> = const { Cell::new(None) };
 }
 
+thread_local! {
+    /// The shaded surface's uv coordinates, for `uv_mapping`; None where the
+    /// surface has none.
+    static SURFACE_UV: Cell<Option<[f64; 2]>> = const { Cell::new(None) };
+}
+
+/// Sets the uv coordinates `uv_mapping` reads; returns the previous ones,
+/// to restore after the surface is shaded (reflections shade others).
+pub fn set_surface_uv(uv: Option<[f64; 2]>) -> Option<[f64; 2]> {
+    SURFACE_UV.with(|s| s.replace(uv))
+}
+
+/// The point `uv_mapping` evaluates its entry at: `<u, v, 0>` of the
+/// shaded surface (the origin without one).
+pub fn uv_point() -> DVec3 {
+    let [u, v] = SURFACE_UV.with(|s| s.get()).unwrap_or([0.0, 0.0]);
+    DVec3::new(u, v, 0.0)
+}
+
 /// Sets (or clears) the surface that `slope` patterns read while a layer's
 /// pigment is evaluated, as POV-Ray hands patterns the intersection.
 pub fn set_surface(surface: Option<(DVec3, DVec3)>) {
@@ -192,7 +211,7 @@ fn slope(sl: &rovray_scene::Slope, p: DVec3) -> f64 {
 pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
     let gen = ctx.generator(pattern);
     match &pattern.kind {
-        PatternKind::Plain | PatternKind::Average => 0.0,
+        PatternKind::Plain | PatternKind::Average | PatternKind::UvMapping => 0.0,
         PatternKind::Function(f) => {
             let v = crate::function::call(f, &[p.x, p.y, p.z], ctx)[0];
             if v > 1.0 {

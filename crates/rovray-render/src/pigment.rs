@@ -9,6 +9,10 @@ use rovray_scene::{BlendMap, PatternKind, Pigment, Rgbft};
 pub fn evaluate(ctx: &PatternContext, pigment: &Pigment, p: DVec3) -> Rgbft {
     match pigment {
         Pigment::Solid(c) => *c,
+        Pigment::Pigments { pattern, map } if pattern.kind == PatternKind::UvMapping => match map.entries.first() {
+            Some((_, sub)) => evaluate(ctx, sub, crate::pattern::uv_point()),
+            None => Rgbft::default(),
+        },
         Pigment::Colours { pattern, map } if pattern.kind == PatternKind::Average => average(map, |c| *c),
         Pigment::Pigments { pattern, map } if pattern.kind == PatternKind::Average => {
             let q = warp_point(pattern, p);

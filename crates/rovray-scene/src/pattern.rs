@@ -59,6 +59,9 @@ pub enum PatternKind {
     Plain,
     /// `average`: the map's entries mixed by their weights (value 0 itself).
     Average,
+    /// `uv_mapping`: the map's one entry is evaluated at the surface's
+    /// `<u, v, 0>`; the wrapper's own transformations are ignored.
+    UvMapping,
     /// `checker`: alternates 0 and 1 on unit cubes.
     Checker,
     /// `hexagon`: 0, 1, 2 on a hexagonal tiling of the xz plane.

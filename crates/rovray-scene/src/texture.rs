@@ -45,6 +45,16 @@ impl Pigment {
         }
     }
 
+    /// Whether the pigment, or one in its map, is mapped by uv coordinates.
+    pub fn uses_uv_mapping(&self) -> bool {
+        match self {
+            Pigment::Pigments { pattern, map } => {
+                pattern.kind == crate::PatternKind::UvMapping || map.entries.iter().any(|(_, p)| p.uses_uv_mapping())
+            }
+            _ => false,
+        }
+    }
+
     /// Whether any colour the pigment can produce has filter or transmit.
     pub fn may_be_transparent(&self) -> bool {
         match self {
@@ -247,6 +257,17 @@ impl Texture {
         }
         for l in &mut self.layers {
             l.transform(t);
+        }
+    }
+
+    /// Whether the texture, or a pigment in it, is mapped by uv coordinates.
+    pub fn uses_uv_mapping(&self) -> bool {
+        match &self.map {
+            Some(m) => {
+                m.pattern.kind == crate::PatternKind::UvMapping
+                    || m.entries.entries.iter().any(|(_, t)| t.uses_uv_mapping())
+            }
+            None => self.layers.iter().any(|l| l.pigment.uses_uv_mapping()),
         }
     }
 

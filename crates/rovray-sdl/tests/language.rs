@@ -333,6 +333,20 @@ fn unsupported_features_are_named_not_syntax_errors() {
 }
 
 #[test]
+fn uv_mapping_outside_meshes_is_unsupported() {
+    let src = "sphere { 0, 1 pigment { uv_mapping checker } } \
+               mesh { triangle { 0, x, y uv_vectors <0,0>, <1,0>, <0,1> } texture { uv_mapping pigment { checker } } }";
+    let out = parse_text(src, "t.pov", ParseOptions::default());
+    let scene = out.result.expect("valid scene");
+    assert_eq!(scene.objects.len(), 1, "the mesh is kept");
+    assert_eq!(out.unsupported.len(), 1);
+    assert_eq!(
+        out.unsupported[0].message,
+        "uv_mapping on objects other than meshes is not supported yet"
+    );
+}
+
+#[test]
 fn unsupported_declarations_only_count_when_used() {
     let out = parse_text(
         "#declare N = normal { bumps 0.5 } sphere { 0, 1 }",

@@ -201,6 +201,32 @@ impl Mesh {
         [w1 * k, w2 * k, w3 * k]
     }
 
+    /// The uv coordinates at world hit `i` on triangle `kind`: the vertex uvs
+    /// weighted by barycentric coordinates (each 1 at its vertex and 0 on
+    /// the opposite edge), as POV-Ray computes them for `uv_mapping`.
+    pub fn uv(&self, kind: u32, i: DVec3, transform: Option<&Transform>) -> [f64; 2] {
+        let tri = &self.data.triangles[kind as usize];
+        let p = transform.map_or(i, |t| t.inverse_point(i));
+        let [v1, v2, v3] = tri.p.map(|k| self.data.vertices[k as usize].as_dvec3());
+        let weight = |vertex: DVec3, side1: DVec3, side2: DVec3| {
+            let a = p - vertex;
+            let b = side1 * (side2.dot(side1) / side1.dot(side1)) - side2;
+            1.0 + a.dot(b) / b.dot(b)
+        };
+        let w = [
+            weight(v1, v3 - v2, v3 - v1),
+            weight(v2, v3 - v1, v3 - v2),
+            weight(v3, v2 - v1, v2 - v3),
+        ];
+        let uv = tri
+            .uv
+            .map(|k| self.data.uvs.get(k as usize).copied().unwrap_or([0.0, 0.0]));
+        [
+            w[0] * uv[0][0] + w[1] * uv[1][0] + w[2] * uv[2][0],
+            w[0] * uv[0][1] + w[1] * uv[1][1] + w[2] * uv[2][1],
+        ]
+    }
+
     /// Local hit distance of triangle `i` along the local unit ray, if any.
     #[inline]
     fn triangle_hit(&self, i: u32, p: DVec3, d: DVec3) -> Option<f64> {

@@ -320,6 +320,11 @@ impl<'a> Tracer<'a> {
             weight,
             stack,
         };
+        let uv = match &leaf.prim {
+            crate::shapes::Primitive::Mesh(m) => Some(m.uv(hit.kind, p, leaf.transform.as_deref())),
+            _ => None,
+        };
+        let outer_uv = crate::pattern::set_surface_uv(uv);
         let mut warps = Vec::new();
         let c = match mesh_triangle_textures(leaf, hit, p, from_inside && mat.interior_texture.is_some()) {
             Some(MeshTextures::One(t)) => self.texture_colour(t, p, &mut warps, &at),
@@ -334,6 +339,7 @@ impl<'a> Tracer<'a> {
             }
             None => self.texture_colour(texture, p, &mut warps, &at),
         };
+        crate::pattern::set_surface_uv(outer_uv);
         self.depth -= 1;
         c
     }
@@ -350,6 +356,12 @@ impl<'a> Tracer<'a> {
         let Some(map) = &texture.map else {
             return self.lighted_texture(texture, q, warps, at);
         };
+        if map.pattern.kind == rovray_scene::PatternKind::UvMapping {
+            return match map.entries.entries.first() {
+                Some((_, sub)) => self.texture_colour(sub, crate::pattern::uv_point(), warps, at),
+                None => TraceColour::default(),
+            };
+        }
         let patterns = &self.prepared.patterns;
         warps.push(&map.pattern);
         let entries = &map.entries.entries;

@@ -166,6 +166,16 @@ impl Parser {
             }
         }
         match t.kind {
+            // The rest of the block is the pigment mapped by uv.
+            TokenKind::Keyword(Keyword::UvMapping) => {
+                let sub = self.pigment_until(self.defaults.pigment.clone(), end)?;
+                return Ok(Pigment::Pigments {
+                    pattern: Box::new(Pattern::new(PatternKind::UvMapping)),
+                    map: BlendMap {
+                        entries: vec![(0.0, sub)],
+                    },
+                });
+            }
             TokenKind::Keyword(k) if is_pattern_keyword(k) => {
                 let kind = self.pattern_head(t)?;
                 let n = list_size(&kind);
@@ -665,6 +675,11 @@ impl Parser {
                 Some(Value::Texture(x)) => tex = (*x).clone(),
                 _ => self.unget(t),
             },
+            // The rest of the block is the texture mapped by uv.
+            TokenKind::Keyword(UvMapping) => {
+                let sub = self.texture_body_until(end)?;
+                return Ok(uv_mapped_texture(sub));
+            }
             TokenKind::Keyword(k) if is_pattern_keyword(k) => return self.patterned_texture(t),
             _ => self.unget(t),
         }
@@ -971,5 +986,20 @@ impl Parser {
                 _ => return self.no_matching("default", t),
             }
         }
+    }
+}
+
+/// `texture { uv_mapping … }`: the texture `sub` evaluated at the surface's
+/// uv coordinates.
+fn uv_mapped_texture(sub: Texture) -> Texture {
+    Texture {
+        map: Some(Box::new(rovray_scene::TextureMap {
+            pattern: Pattern::new(PatternKind::UvMapping),
+            average: false,
+            entries: BlendMap {
+                entries: vec![(0.0, sub)],
+            },
+        })),
+        ..Texture::default()
     }
 }

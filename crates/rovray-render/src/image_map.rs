@@ -227,6 +227,17 @@ fn grey(c: Rgbft) -> f32 {
     GREY_WEIGHTS[0] * c.r + GREY_WEIGHTS[1] * c.g + GREY_WEIGHTS[2] * c.b
 }
 
+/// `material_map`'s texture number at `p` among `count` textures: the
+/// palette index of the pixel (0 off a `once` image); indices past the
+/// last texture use the last (as POV-Ray 3.7 renders them).
+pub fn material_index(map: &ImageMap, p: DVec3, count: usize) -> usize {
+    let index = match pixel_position(map, p) {
+        Some((x, y)) => texel(&map.image, map.once, x.trunc(), y.trunc()).1 as usize,
+        None => 0,
+    };
+    index.min(count.saturating_sub(1))
+}
+
 /// `image_pattern`'s value at `p`: the grey, or with `use_alpha` the
 /// transparency (red when the image has none); 0 off a `once` image.
 pub fn pattern_value(map: &ImageMap, p: DVec3) -> f64 {

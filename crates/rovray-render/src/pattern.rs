@@ -211,7 +211,7 @@ fn slope(sl: &rovray_scene::Slope, p: DVec3) -> f64 {
 pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
     let gen = ctx.generator(pattern);
     match &pattern.kind {
-        PatternKind::Plain | PatternKind::Average | PatternKind::UvMapping => 0.0,
+        PatternKind::Plain | PatternKind::Average | PatternKind::UvMapping | PatternKind::MaterialMap(_) => 0.0,
         PatternKind::Function(f) => {
             let v = crate::function::call(f, &[p.x, p.y, p.z], ctx)[0];
             if v > 1.0 {

@@ -59,6 +59,9 @@ pub enum PatternKind {
     Plain,
     /// `average`: the map's entries mixed by their weights (value 0 itself).
     Average,
+    /// `material_map`: the texture entry numbered by the image's palette
+    /// index at the point (modulo the entry count).
+    MaterialMap(std::sync::Arc<crate::ImageMap>),
     /// `uv_mapping`: the map's one entry is evaluated at the surface's
     /// `<u, v, 0>`; the wrapper's own transformations are ignored.
     UvMapping,

@@ -362,6 +362,17 @@ impl<'a> Tracer<'a> {
                 None => TraceColour::default(),
             };
         }
+        if let rovray_scene::PatternKind::MaterialMap(image) = &map.pattern.kind {
+            let q = crate::pattern::warp_point(&map.pattern, q);
+            let i = crate::image_map::material_index(image, q, map.entries.entries.len());
+            warps.push(&map.pattern);
+            let c = match map.entries.entries.get(i) {
+                Some((_, sub)) => self.texture_colour(sub, q, warps, at),
+                None => TraceColour::default(),
+            };
+            warps.pop();
+            return c;
+        }
         let patterns = &self.prepared.patterns;
         warps.push(&map.pattern);
         let entries = &map.entries.entries;

@@ -199,6 +199,29 @@ impl Parser {
     /// keyword: the file head and the mapping settings. `bump_size` is
     /// handed back for bump maps.
     pub(super) fn parse_image_block(&mut self, kw: Tok, usage: ImageUse) -> PResult<(ImageMap, Option<f64>)> {
+        self.image_block_with(kw, usage, None)
+    }
+
+    /// `material_map { FILE … texture { } … }` after its keyword: the image
+    /// and its mapping, and the textures it numbers.
+    pub(super) fn parse_material_map(&mut self, kw: Tok) -> PResult<(ImageMap, Vec<rovray_scene::Texture>)> {
+        let mut textures = Vec::new();
+        let (map, _) = self.image_block_with(kw, ImageUse::Values, Some(&mut textures))?;
+        if map.image.indices.is_none() {
+            return Err(self.diag(Diagnostic::unsupported(
+                kw.span,
+                "material_map with a non-palette image",
+            )));
+        }
+        Ok((map, textures))
+    }
+
+    fn image_block_with(
+        &mut self,
+        kw: Tok,
+        usage: ImageUse,
+        mut textures: Option<&mut Vec<rovray_scene::Texture>>,
+    ) -> PResult<(ImageMap, Option<f64>)> {
         let block = kw.keyword().map_or("image_map", |k| k.as_str());
         self.expect_open(block)?;
         let t = self.next()?;
@@ -256,6 +279,13 @@ impl Parser {
                 TokenKind::Keyword(Offset) => {
                     let v = self.parse_vector()?;
                     settings.offset = [v.x, v.y];
+                }
+                TokenKind::Keyword(Texture) if textures.is_some() => {
+                    self.expect_open("texture")?;
+                    let tex = self.parse_texture_body()?;
+                    if let Some(list) = textures.as_deref_mut() {
+                        list.push(tex);
+                    }
                 }
                 TokenKind::Keyword(BumpSize) if usage == ImageUse::Values => {
                     bump_size = Some(self.parse_float()?);

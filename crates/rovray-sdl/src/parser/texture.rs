@@ -680,6 +680,10 @@ impl Parser {
                 let sub = self.texture_body_until(end)?;
                 return Ok(uv_mapped_texture(sub));
             }
+            TokenKind::Keyword(MaterialMap) => {
+                let (image, textures) = self.parse_material_map(t)?;
+                tex = material_map_texture(image, textures);
+            }
             TokenKind::Keyword(k) if is_pattern_keyword(k) => return self.patterned_texture(t),
             _ => self.unget(t),
         }
@@ -999,6 +1003,20 @@ fn uv_mapped_texture(sub: Texture) -> Texture {
             entries: BlendMap {
                 entries: vec![(0.0, sub)],
             },
+        })),
+        ..Texture::default()
+    }
+}
+
+/// `texture { material_map { … } }`: the textures numbered by the image's
+/// palette indices.
+fn material_map_texture(image: rovray_scene::ImageMap, textures: Vec<Texture>) -> Texture {
+    let entries = textures.into_iter().enumerate().map(|(i, t)| (i as f32, t)).collect();
+    Texture {
+        map: Some(Box::new(rovray_scene::TextureMap {
+            pattern: Pattern::new(PatternKind::MaterialMap(std::sync::Arc::new(image))),
+            average: false,
+            entries: BlendMap { entries },
         })),
         ..Texture::default()
     }

@@ -1,6 +1,7 @@
 // uv_mapping on meshes: a pigment-level uv_mapping (with its own scale,
-// unaffected by the object's rotation), a texture-level uv_mapping, and a
-// mesh2 with uv_indices; the uv of a hit is interpolated from the vertices.
+// unaffected by the object's rotation), a texture-level uv_mapping, a mesh2
+// with uv_indices, and an object-level uv_mapping with a bumpy normal; the
+// uv of a hit is interpolated from the vertices.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 3, -8> look_at <0, 0.3, 0> angle 50 }
@@ -37,3 +38,14 @@ mesh2 {
   translate <1.6, -0.5, 0>
 }
 plane { y, -0.5 pigment { rgb 0.6 } }
+
+mesh {
+  triangle { <-1, 0, 0>, <1, 0, 0>, <1, 1, 0.2> uv_vectors <0, 0>, <1, 0>, <1, 1> }
+  triangle { <-1, 0, 0>, <1, 1, 0.2>, <-1, 1, 0> uv_vectors <0, 0>, <1, 1>, <0, 1> }
+  uv_mapping
+  pigment { hexagon rgb <0.8, 0.1, 0.6> rgb 1 rgb <0.1, 0.6, 0.8> scale 0.1 rotate 90 * x }
+  normal { bumps 0.6 scale 0.05 }
+  finish { phong 0.8 }
+  rotate <60, 0, -10>
+  translate <0, 1.6, 1>
+}

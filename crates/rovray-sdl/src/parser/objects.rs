@@ -449,10 +449,18 @@ impl Parser {
     /// Object modifiers in any order, up to and including `}`.
     fn object_mods(&mut self, obj: &mut Object, block: &str) -> PResult<Tok> {
         use Keyword::*;
+        // `uv_mapping` maps the texture the statements after it build.
+        let mut uv_mapping = false;
         loop {
             let t = self.next()?;
             let Some(k) = t.keyword() else {
                 if t.is(Punct::RBrace) {
+                    if uv_mapping {
+                        if let Some(tex) = obj.texture.take() {
+                            let tex = Arc::try_unwrap(tex).unwrap_or_else(|t| (*t).clone());
+                            obj.texture = Some(Arc::new(super::texture::uv_mapped_texture(tex)));
+                        }
+                    }
                     return Ok(t);
                 }
                 if self.starts_colour(t) {
@@ -465,7 +473,12 @@ impl Parser {
             match k {
                 _ if is_transform_keyword(k) => {
                     let (op, tr) = self.parse_transform_statement(t)?;
+                    // A uv-mapped texture does not move with the object.
+                    let kept = if uv_mapping { obj.texture.take() } else { None };
                     obj.apply(op, &tr);
+                    if kept.is_some() {
+                        obj.texture = kept;
+                    }
                 }
                 Texture => {
                     let old = obj.texture.take();
@@ -560,7 +573,13 @@ impl Parser {
                     | Shape::Prism { open, .. } => *open = true,
                     _ => return self.no_matching(block, t),
                 },
-                UvMapping | CutawayTextures => {
+                UvMapping => {
+                    if obj.texture.is_some() {
+                        return self.err(t.span, "uv_mapping must be specified before texture.");
+                    }
+                    uv_mapping = true;
+                }
+                CutawayTextures => {
                     return Err(self.diag(Diagnostic::unsupported(t.span, k.as_str())));
                 }
                 _ => return self.no_matching(block, t),

@@ -995,7 +995,7 @@ impl Parser {
 
 /// `texture { uv_mapping … }`: the texture `sub` evaluated at the surface's
 /// uv coordinates.
-fn uv_mapped_texture(sub: Texture) -> Texture {
+pub(super) fn uv_mapped_texture(sub: Texture) -> Texture {
     Texture {
         map: Some(Box::new(rovray_scene::TextureMap {
             pattern: Pattern::new(PatternKind::UvMapping),

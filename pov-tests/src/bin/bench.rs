@@ -6,6 +6,9 @@
 //! usage: bench [--rovray PATH] [--size WxH] [--aa THRESHOLD] [--filter TEXT]
 //!              [--limit N] [--markdown FILE] [--no-corpus] [--no-generated]
 //!
+//! `--limit N` keeps N corpus scenes spread evenly over the list (the
+//! generated scenes always run); `--filter` narrows the corpus scenes.
+//!
 //! The set: the Debian sample scenes `docs/conformance.md` lists as exact or
 //! close, and generated scenes of 100, 10 000 and 100 000 spheres (written
 //! to a temporary folder). Both renderers get the same size and `+A`.
@@ -209,6 +212,16 @@ fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
     }
 }
 
+/// At most `limit` of `scenes`, spread evenly over the sorted list so that
+/// a short run still samples every folder.
+fn evenly_spaced(scenes: Vec<PathBuf>, limit: usize) -> Vec<PathBuf> {
+    if scenes.len() <= limit {
+        return scenes;
+    }
+    let n = scenes.len();
+    (0..limit).map(|i| scenes[i * n / limit].clone()).collect()
+}
+
 fn median(v: &mut [f64]) -> f64 {
     v.sort_by(f64::total_cmp);
     if v.is_empty() {
@@ -236,17 +249,17 @@ fn main() {
     std::fs::create_dir_all(&work).expect("work folder");
     let mut scenes = Vec::new();
     if c.corpus {
-        scenes.extend(corpus_scenes(&root));
+        let mut corpus = corpus_scenes(&root);
+        if let Some(f) = &c.filter {
+            corpus.retain(|s| s.to_string_lossy().contains(f.as_str()));
+        }
+        scenes.extend(evenly_spaced(corpus, c.limit));
     }
     if c.generated {
         for n in [100, 10_000, 100_000] {
             scenes.push(sphere_scene(&work, n));
         }
     }
-    if let Some(f) = &c.filter {
-        scenes.retain(|s| s.to_string_lossy().contains(f.as_str()));
-    }
-    scenes.truncate(c.limit);
     let mut rows = Vec::new();
     println!(
         "{:<48} {:>9} {:>9} {:>7} {:>10} {:>10} {:>8}",

@@ -21,6 +21,8 @@ pub struct Poly {
     /// Exponents (i, j, k) of each coefficient's monomial x^i y^j z^k.
     terms: Vec<(usize, usize, usize)>,
     sturm: bool,
+    /// Binomial coefficients C(n, k) at `n * (order + 1) + k`.
+    binomials: Vec<f64>,
 }
 
 fn binomial(n: usize, k: usize) -> f64 {
@@ -31,13 +33,17 @@ fn binomial(n: usize, k: usize) -> f64 {
     r
 }
 
-fn powers(v: f64, n: usize) -> Vec<f64> {
-    let mut p = vec![1.0; n + 1];
+fn powers(v: f64, n: usize) -> [f64; MAX_TERMS] {
+    let mut p = [1.0; MAX_TERMS];
     for m in 1..=n {
         p[m] = if m == 1 { v } else { v * p[m - 1] };
     }
     p
 }
+
+/// Powers 0 to 35, POV-Ray's largest polynomial order: kept on the stack,
+/// since polynomials are intersected once per ray.
+const MAX_TERMS: usize = 36;
 
 impl Poly {
     /// A polynomial of `order` with coefficients in POV-Ray's order.
@@ -50,11 +56,15 @@ impl Poly {
                 }
             }
         }
+        let binomials = (0..=order)
+            .flat_map(|n| (0..=order).map(move |k| if k <= n { binomial(n, k) } else { 0.0 }))
+            .collect();
         Poly {
             order,
             coeffs,
             terms,
             sturm,
+            binomials,
         }
     }
 
@@ -120,24 +130,25 @@ impl Poly {
         let n = self.order;
         let (px, py, pz) = (powers(p.x, n), powers(p.y, n), powers(p.z, n));
         let (dx, dy, dz) = (powers(d.x, n), powers(d.y, n), powers(d.z, n));
-        let mut eqn = vec![0.0; n + 1];
+        let choose = |a: usize, b: usize| self.binomials[a * (n + 1) + b];
+        let mut eqn = [0.0; MAX_TERMS];
         let mut term = 0;
-        let mut tx = vec![0.0; n + 1];
-        let mut ty = vec![0.0; n + 1];
-        let mut tz = vec![0.0; n + 1];
+        let mut tx = [0.0; MAX_TERMS];
+        let mut ty = [0.0; MAX_TERMS];
+        let mut tz = [0.0; MAX_TERMS];
         for i in (0..=n).rev() {
             for h in 0..=i {
-                tx[h] = (binomial(i, h) * dx[i - h]) * px[h];
+                tx[h] = (choose(i, h) * dx[i - h]) * px[h];
             }
             for j in (0..=n - i).rev() {
                 for h in 0..=j {
-                    ty[h] = (binomial(j, h) * dy[j - h]) * py[h];
+                    ty[h] = (choose(j, h) * dy[j - h]) * py[h];
                 }
                 for k in (0..=n - i - j).rev() {
                     let c = self.coeffs[term];
                     if c != 0.0 {
                         for h in 0..=k {
-                            tz[h] = (binomial(k, h) * dz[k - h]) * pz[h];
+                            tz[h] = (choose(k, h) * dz[k - h]) * pz[h];
                         }
                         let offset = n - (i + j + k);
                         for i1 in 0..=i {
@@ -156,14 +167,14 @@ impl Poly {
                 }
             }
         }
-        let Some(s) = eqn.iter().position(|&e| e != 0.0) else {
+        let Some(s) = eqn[..=n].iter().position(|&e| e != 0.0) else {
             return Vec::new();
         };
         let deg = n - s;
         if deg <= 1 {
             return Vec::new();
         }
-        solve_polynomial(deg, &eqn[s..], self.sturm, ROOT_TOLERANCE)
+        solve_polynomial(deg, &eqn[s..=n], self.sturm, ROOT_TOLERANCE)
     }
 
     /// The polynomial's value at local point `q`.

@@ -13,6 +13,36 @@ use rovray_scene::{BlobComponent, BlobKind, Transform};
 const MIN_DEPTH: f64 = 1e-2;
 /// Element intervals starting closer than this start at 0.
 const MIN_DIST: f64 = 1e-2;
+/// Blobs with more entries than this get a box tree over them.
+const TREE_MIN_ENTRIES: usize = 16;
+
+/// A box around everything an entry can contribute to, slightly enlarged
+/// (the tree only preselects; `interval` decides).
+fn entry_box(e: &Entry) -> crate::bvh::Aabb {
+    let r = e.rad2.sqrt();
+    let around = |t: &Transform, lo: DVec3, hi: DVec3| {
+        let mut b = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
+        for k in 0..8 {
+            let c = DVec3::new(
+                if k & 1 == 0 { lo.x } else { hi.x },
+                if k & 2 == 0 { lo.y } else { hi.y },
+                if k & 4 == 0 { lo.z } else { hi.z },
+            );
+            let w = t.point(c);
+            b = (b.0.min(w), b.1.max(w));
+        }
+        b
+    };
+    let (lo, hi) = match &e.element {
+        Element::Sphere(o) => (*o - DVec3::splat(r), *o + DVec3::splat(r)),
+        Element::Ellipsoid(o, t) => around(t, *o - DVec3::splat(r), *o + DVec3::splat(r)),
+        Element::BaseHemisphere(t) => around(t, DVec3::new(-r, -r, -r), DVec3::new(r, r, 0.0)),
+        Element::ApexHemisphere(t, len) => around(t, DVec3::new(-r, -r, *len), DVec3::new(r, r, len + r)),
+        Element::Cylinder(t, len) => around(t, DVec3::new(-r, -r, 0.0), DVec3::new(r, r, *len)),
+    };
+    let pad = (hi - lo).max_element() * 1e-6 + 1e-9;
+    (lo - DVec3::splat(pad), hi + DVec3::splat(pad))
+}
 
 /// Shapes of the field's elements.
 #[derive(Clone, Debug)]
@@ -36,6 +66,9 @@ struct Entry {
 #[derive(Clone, Debug)]
 pub struct Blob {
     entries: Vec<Entry>,
+    /// Boxes of the entries, for blobs with many components: a ray only
+    /// visits the entries whose box it meets.
+    tree: Option<std::sync::Arc<crate::bvh::Bvh>>,
     threshold: f64,
     sturm: bool,
     /// Inside CSG every hit is needed.
@@ -70,12 +103,33 @@ impl Blob {
                 }
             }
         }
+        let tree = (entries.len() > TREE_MIN_ENTRIES).then(|| {
+            let boxes: Vec<crate::bvh::Aabb> = entries.iter().map(entry_box).collect();
+            std::sync::Arc::new(crate::bvh::Bvh::build(&boxes))
+        });
         Blob {
             entries,
+            tree,
             threshold,
             sturm,
             in_csg: false,
         }
+    }
+
+    /// The entries the local ray may meet, in ascending order (the order
+    /// the events are built in decides ties, so it stays the written one).
+    fn candidates(&self, p: DVec3, d: DVec3) -> Vec<usize> {
+        let Some(tree) = &self.tree else {
+            return (0..self.entries.len()).collect();
+        };
+        let mut found = Vec::new();
+        let mut stack = Vec::new();
+        tree.traverse(&crate::bvh::BoxRay::new(p, d), f64::INFINITY, &mut stack, |i, limit| {
+            found.push(i as usize);
+            limit
+        });
+        found.sort_unstable();
+        found
     }
 
     /// The interval along the local ray where an element has influence.
@@ -226,8 +280,8 @@ impl Blob {
         let (mut p, mut d, len) = local_unit_ray(ray, transform);
         // Events: (bound, enter?, element).
         let mut events: Vec<(f64, bool, usize)> = Vec::new();
-        for (i, e) in self.entries.iter().enumerate() {
-            let Some((tmin, tmax)) = Self::interval(e, p, d) else {
+        for i in self.candidates(p, d) {
+            let Some((tmin, tmax)) = Self::interval(&self.entries[i], p, d) else {
                 continue;
             };
             let at = events.iter().position(|ev| ev.0 >= tmin).unwrap_or(events.len());
@@ -256,7 +310,8 @@ impl Blob {
             m = 1.0;
         }
         let mut coeffs = [0.0, 0.0, 0.0, 0.0, -self.threshold];
-        let mut stored: Vec<[f64; 5]> = vec![[0.0; 5]; self.entries.len()];
+        // The quartic of each entered element, by element (few per ray).
+        let mut stored: Vec<(usize, [f64; 5])> = Vec::new();
         let mut in_flag = 0i32;
         let mut found = false;
         for i in 0..events.len() {
@@ -267,10 +322,11 @@ impl Blob {
                 for k in 0..5 {
                     coeffs[k] += q[k];
                 }
-                stored[el] = q;
+                stored.push((el, q));
             } else {
+                let q = stored.iter().rev().find(|s| s.0 == el).map_or([0.0; 5], |s| s.1);
                 for k in 0..5 {
-                    coeffs[k] -= stored[el][k];
+                    coeffs[k] -= q[k];
                 }
                 in_flag -= 1;
                 if in_flag == 0 {
@@ -371,9 +427,25 @@ impl Blob {
         }
     }
 
+    /// The entries whose box holds local point `x`, in ascending order (the
+    /// others add nothing to the field there).
+    fn entries_at(&self, x: DVec3) -> Vec<usize> {
+        let Some(tree) = &self.tree else {
+            return (0..self.entries.len()).collect();
+        };
+        let mut found = Vec::new();
+        tree.containing(x, |i| found.push(i as usize));
+        found.sort_unstable();
+        found
+    }
+
     /// Inside test at a local point.
     pub fn inside_local(&self, x: DVec3) -> bool {
-        let field: f64 = self.entries.iter().map(|e| Self::density(e, x)).sum();
+        let field: f64 = self
+            .entries_at(x)
+            .into_iter()
+            .map(|i| Self::density(&self.entries[i], x))
+            .sum();
         field > self.threshold - 1e-6
     }
 
@@ -381,7 +453,8 @@ impl Blob {
     pub fn normal(&self, p: DVec3, transform: Option<&Transform>) -> DVec3 {
         let x = transform.map_or(p, |t| t.inverse_point(p));
         let mut r = DVec3::ZERO;
-        for e in &self.entries {
+        for i in self.entries_at(x) {
+            let e = &self.entries[i];
             let val = |dist: f64| -2.0 * e.c[0] * dist - e.c[1];
             match &e.element {
                 Element::Sphere(o) => {

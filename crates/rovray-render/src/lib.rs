@@ -101,11 +101,8 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
     let blur = focal_blur::Blur::new(&scene.camera);
     let working = scene.settings.assumed_gamma.map_or(Curve::Neutral, Curve::power);
     let blocks: Vec<(u32, u32)> = (0..by).flat_map(|j| (0..bx).map(move |i| (i, j))).collect();
-    let sequential = prepared.order_dependent;
-    let render_block = |&(i, j): &(u32, u32)| {
-        if !sequential {
-            shapes::reset_thread_state();
-        }
+    let render_block = |&(i, j): &(u32, u32), start: shapes::IsoCache| {
+        shapes::start_block(start);
         let mut tracer = Tracer::new(&prepared, scene, opts.alpha);
         let x0 = i * BLOCK;
         let y0 = j * BLOCK;
@@ -166,24 +163,34 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
             }
         };
         let n = done.fetch_add(1, Ordering::Relaxed) + 1;
-        progress(n, total);
-        (px, tracer.stats)
+        progress(n.min(total), total);
+        (px, tracer.stats, shapes::end_block())
     };
-    // Isosurfaces carry a cache from ray to ray that changes what is
-    // drawn: such scenes are rendered in POV-Ray's single-thread order.
-    let results: Vec<(Vec<Pixel>, RayStats)> = if sequential {
-        shapes::reset_thread_state();
-        blocks.iter().map(render_block).collect()
-    } else {
-        blocks.par_iter().map(render_block).collect()
-    };
+    let mut results: Vec<(Vec<Pixel>, RayStats, shapes::BlockCache)> = blocks
+        .par_iter()
+        .map(|b| render_block(b, shapes::IsoCache::default()))
+        .collect();
+    // Isosurfaces carry a cache from ray to ray that changes what is drawn,
+    // and POV-Ray renders with one thread carry it from block to block. A
+    // block's first cache lookup is the only one the incoming cache can
+    // change: blocks whose lookup would have gone otherwise are rendered
+    // again, in order, from the cache their predecessor left.
+    if prepared.order_dependent {
+        let mut incoming = shapes::IsoCache::default();
+        for (k, b) in blocks.iter().enumerate() {
+            if results[k].2.differs_from(&incoming) {
+                results[k] = render_block(b, incoming);
+            }
+            incoming = results[k].2.after(incoming);
+        }
+    }
     let mut image = Image {
         width: w,
         height: h,
         pixels: vec![Pixel::default(); (w * h) as usize],
     };
     let mut stats = RayStats::default();
-    for (&(i, j), (px, s)) in blocks.iter().zip(&results) {
+    for (&(i, j), (px, s, _)) in blocks.iter().zip(&results) {
         stats.add(s);
         let x0 = i * BLOCK;
         let y0 = j * BLOCK;

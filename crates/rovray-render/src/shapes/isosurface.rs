@@ -8,7 +8,9 @@
 //! finds no root, later rays whose search interval ends lie close to the
 //! stored ones are declared misses without evaluating anything. The cache
 //! is not conservative, so it decides which pixels are drawn; rovray keeps
-//! the same state and traces such scenes in POV-Ray's single-thread order.
+//! the same state, and the renderer redoes the blocks whose first lookup
+//! would have gone otherwise with the cache POV-Ray's single-thread order
+//! hands them.
 
 use super::basic::box_slabs;
 use super::{PrimHit, EPSILON};
@@ -29,9 +31,9 @@ const SURFACE: u32 = 0;
 /// Source of object identities for the cache.
 static NEXT_ID: AtomicUsize = AtomicUsize::new(1);
 
-/// The per-thread state POV-Ray's isosurface code keeps between rays.
-#[derive(Default)]
-struct ThreadState {
+/// The cache part of the per-thread state: what one ray leaves for the next.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct IsoCache {
     /// The cache holds a segment without roots.
     cache: bool,
     /// Which isosurface armed it.
@@ -41,18 +43,88 @@ struct ThreadState {
     b: DVec3,
     /// The smallest function value sampled on it.
     fmax: f64,
+}
+
+/// The first cache lookup of a block: the only one whose outcome can depend
+/// on the cache the block starts with (every lookup rewrites the cache).
+#[derive(Clone, Copy, Debug)]
+pub struct FirstLookup {
+    id: usize,
+    a: DVec3,
+    b: DVec3,
+    max_gradient: f64,
+}
+
+impl FirstLookup {
+    /// Whether the lookup would have declared a miss with cache `c`.
+    fn hits(&self, c: &IsoCache) -> bool {
+        if !c.cache || c.current != self.id {
+            return false;
+        }
+        let lb = (self.a - c.a).length();
+        let le = (self.b - c.b).length();
+        c.fmax - self.max_gradient * lb.max(le) > 0.0
+    }
+}
+
+/// What a block did with the cache: its first lookup (None: it made none)
+/// and the cache it leaves.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct BlockCache {
+    first: Option<FirstLookup>,
+    last: IsoCache,
+}
+
+impl BlockCache {
+    /// Whether the block, rendered from an empty cache, would have drawn
+    /// differently had it started with `incoming` (so it must be redone).
+    pub fn differs_from(&self, incoming: &IsoCache) -> bool {
+        self.first.is_some_and(|f| f.hits(incoming))
+    }
+
+    /// The cache after the block, given the one it started with.
+    pub fn after(&self, incoming: IsoCache) -> IsoCache {
+        if self.first.is_some() {
+            self.last
+        } else {
+            incoming
+        }
+    }
+}
+
+/// The per-thread state POV-Ray's isosurface code keeps between rays.
+#[derive(Default)]
+struct ThreadState {
+    cache: IsoCache,
     /// The ray being traced is a shadow ray (which never arms the cache).
     shadow: bool,
+    /// The block's first lookup, once made.
+    first: Option<FirstLookup>,
 }
 
 thread_local! {
     static STATE: RefCell<ThreadState> = RefCell::new(ThreadState::default());
 }
 
-/// Forgets the cache: called when a render starts (and when a thread
-/// starts a block of a render whose blocks run in parallel).
-pub fn reset_thread_state() {
-    STATE.with(|s| *s.borrow_mut() = ThreadState::default());
+/// Starts a block with cache `c` (as the previous block left it).
+pub fn start_block(c: IsoCache) {
+    STATE.with(|s| {
+        *s.borrow_mut() = ThreadState {
+            cache: c,
+            ..ThreadState::default()
+        }
+    });
+}
+
+/// What the block since `start_block` did with the cache.
+pub fn end_block() -> BlockCache {
+    STATE.with(|s| {
+        let s = s.borrow();
+        BlockCache {
+            first: s.first,
+            last: s.cache,
+        }
+    })
 }
 
 /// Tells the isosurfaces whether the rays that follow are shadow rays.
@@ -166,14 +238,19 @@ impl Search<'_> {
     /// The first root in [a, b], consulting and maintaining the cache.
     fn find_root(&mut self, a: f64, b: f64, state: &mut ThreadState) -> Option<f64> {
         let iso = self.iso;
-        if state.cache && state.current == iso.id {
-            let lb = (self.p + self.v * a - state.a).length();
-            let le = (self.p + self.v * b - state.b).length();
-            if state.fmax - self.max_gradient * lb.max(le) > 0.0 {
-                return None;
-            }
+        let lookup = FirstLookup {
+            id: iso.id,
+            a: self.p + self.v * a,
+            b: self.p + self.v * b,
+            max_gradient: self.max_gradient,
+        };
+        if state.first.is_none() {
+            state.first = Some(lookup);
         }
-        state.cache = false;
+        if lookup.hits(&state.cache) {
+            return None;
+        }
+        state.cache.cache = false;
         let mut e1 = Sample {
             t: a,
             f: self.sign * self.g(a),
@@ -196,12 +273,12 @@ impl Search<'_> {
         }
         let dt = self.max_gradient * self.len * delta;
         let root = self.subdivide(e1, e2, dt, delta, 1.0 / (self.len * delta));
-        state.fmax = self.fmax;
+        state.cache.fmax = self.fmax;
         if root.is_none() && !state.shadow {
-            state.cache = true;
-            state.a = self.p + self.v * a;
-            state.b = self.p + self.v * b;
-            state.current = iso.id;
+            state.cache.cache = true;
+            state.cache.a = lookup.a;
+            state.cache.b = lookup.b;
+            state.cache.current = iso.id;
         }
         root
     }

@@ -30,7 +30,7 @@ use rovray_scene::{Shape, Transform};
 use std::sync::Arc;
 
 pub use basic::transform_box;
-pub use isosurface::{reset_thread_state, set_shadow_rays, ClipTest};
+pub use isosurface::{end_block, set_shadow_rays, start_block, BlockCache, ClipTest, IsoCache};
 
 /// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).
 pub const DEPTH_TOLERANCE: f64 = 1e-6;

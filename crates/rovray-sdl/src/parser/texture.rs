@@ -996,25 +996,22 @@ impl Parser {
 /// `texture { uv_mapping … }`: the texture `sub` evaluated at the surface's
 /// uv coordinates.
 pub(super) fn uv_mapped_texture(sub: Texture) -> Texture {
-    Texture {
-        map: Some(Box::new(rovray_scene::TextureMap {
-            pattern: Pattern::new(PatternKind::UvMapping),
-            average: false,
-            entries: BlendMap {
-                entries: vec![(0.0, sub)],
-            },
-        })),
-        ..Texture::default()
-    }
+    texture_selected_by(PatternKind::UvMapping, vec![sub])
 }
 
 /// `texture { material_map { … } }`: the textures numbered by the image's
 /// palette indices.
 fn material_map_texture(image: rovray_scene::ImageMap, textures: Vec<Texture>) -> Texture {
+    texture_selected_by(PatternKind::MaterialMap(std::sync::Arc::new(image)), textures)
+}
+
+/// A texture whose `kind` picks one of `textures` (numbered from 0) at each
+/// point, rather than blending them by a pattern value.
+fn texture_selected_by(kind: PatternKind, textures: Vec<Texture>) -> Texture {
     let entries = textures.into_iter().enumerate().map(|(i, t)| (i as f32, t)).collect();
     Texture {
         map: Some(Box::new(rovray_scene::TextureMap {
-            pattern: Pattern::new(PatternKind::MaterialMap(std::sync::Arc::new(image))),
+            pattern: Pattern::new(kind),
             average: false,
             entries: BlendMap { entries },
         })),

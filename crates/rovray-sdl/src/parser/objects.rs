@@ -399,10 +399,10 @@ impl Parser {
                 _ => break,
             }
         }
-        if children.len() < 2 {
+        let light_group = kw.is_kw(Keyword::LightGroup).then_some(false);
+        if children.len() < 2 && light_group.is_none() {
             self.warn(kw.span, "Should have at least 2 objects in csg.");
         }
-        let light_group = kw.is_kw(Keyword::LightGroup).then_some(false);
         let obj = Object::new(
             Shape::Csg(Csg {
                 op,

@@ -333,6 +333,21 @@ fn unsupported_features_are_named_not_syntax_errors() {
 }
 
 #[test]
+fn light_groups_are_not_warned_about_as_small_csg() {
+    let out = parse_text(
+        "light_group { sphere { 0, 1 } global_lights on } union { sphere { 0, 1 } }",
+        "t.pov",
+        ParseOptions::default(),
+    );
+    let csg_warnings = out
+        .warnings
+        .iter()
+        .filter(|w| w.message.contains("at least 2 objects"))
+        .count();
+    assert_eq!(csg_warnings, 1, "only the union is warned about");
+}
+
+#[test]
 fn uv_mapping_outside_meshes_is_unsupported() {
     let src = "sphere { 0, 1 pigment { uv_mapping checker } } \
                mesh { triangle { 0, x, y uv_vectors <0,0>, <1,0>, <0,1> } texture { uv_mapping pigment { checker } } }";

@@ -5,7 +5,6 @@
 
 use crate::intern::Sym;
 use crate::value::Value;
-use std::collections::HashMap;
 use std::rc::Rc;
 
 /// Where a variable lives: a table, a name, and optionally an array element.
@@ -41,13 +40,13 @@ pub enum AssignError {
 
 /// The stack of symbol tables.
 pub struct Scopes {
-    tables: Vec<HashMap<Sym, Binding>>,
+    tables: Vec<crate::intern::SymMap<Binding>>,
 }
 
 impl Default for Scopes {
     fn default() -> Self {
         Scopes {
-            tables: vec![HashMap::new()],
+            tables: vec![crate::intern::SymMap::default()],
         }
     }
 }
@@ -55,7 +54,7 @@ impl Default for Scopes {
 impl Scopes {
     /// Opens a table (include file or macro call).
     pub fn push(&mut self) {
-        self.tables.push(HashMap::new());
+        self.tables.push(crate::intern::SymMap::default());
     }
 
     /// Closes the newest table.

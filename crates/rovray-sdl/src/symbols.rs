@@ -103,7 +103,16 @@ impl Scopes {
 
     /// The value of the innermost visible `sym`.
     pub fn lookup(&self, sym: Sym) -> Option<&Value> {
-        self.get(&self.find(sym)?)
+        // The common case, a plain value, takes one hash lookup; aliases
+        // go through `find`.
+        for table in self.tables.iter().rev() {
+            match table.get(&sym) {
+                Some(Binding::Value(v)) => return Some(v),
+                Some(_) => return self.get(&self.find(sym)?),
+                None => {}
+            }
+        }
+        None
     }
 
     /// Stores `value` at `place`.

@@ -24,6 +24,9 @@ pub struct Material {
     pub opaque: bool,
     /// The light group whose lights illuminate the object (0: none).
     pub light_group: u32,
+    /// The object's composed transformations, for the uv coordinates of
+    /// spheres (None for other shapes).
+    pub uv_transform: Option<Box<Transform>>,
 }
 
 impl Material {
@@ -260,6 +263,10 @@ impl Builder {
                     flags: o.flags,
                     opaque,
                     light_group: o.light_group,
+                    uv_transform: o
+                        .uv_transform
+                        .clone()
+                        .filter(|_| matches!(prim, Primitive::Sphere { .. })),
                 });
                 let inverse = o.flags.inverse;
                 let bounds = if inverse { None } else { prim.bounds(transform.as_ref()) };

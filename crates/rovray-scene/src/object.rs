@@ -301,6 +301,9 @@ pub struct Object {
     /// `bounded_by`: a ray must hit (or start inside) every one of these
     /// for the object to be tested at all.
     pub bound: Vec<Object>,
+    /// Every transformation applied to the object, composed (POV-Ray's
+    /// `UV_Trans`): uv coordinates of spheres are taken in this space.
+    pub uv_transform: Option<Box<Transform>>,
     /// The innermost light group holding the object (0: none; set by
     /// lowering): only that group's lights illuminate it, besides the
     /// global lights.
@@ -321,6 +324,7 @@ impl Object {
             flags: ObjectFlags::default(),
             clip: Vec::new(),
             bound: Vec::new(),
+            uv_transform: None,
             light_group: 0,
             span,
         }
@@ -334,6 +338,10 @@ impl Object {
         }
         self.apply_geometry(op, t);
         self.transform_textures(t);
+        match &mut self.uv_transform {
+            Some(u) => **u = u.then(t),
+            None => self.uv_transform = Some(Box::new(*t)),
+        }
     }
 
     fn transform_textures(&mut self, t: &Transform) {

@@ -349,7 +349,7 @@ fn light_groups_are_not_warned_about_as_small_csg() {
 
 #[test]
 fn uv_mapping_outside_meshes_is_unsupported() {
-    let src = "sphere { 0, 1 pigment { uv_mapping checker } } \
+    let src = "box { 0, 1 pigment { uv_mapping checker } } \
                mesh { triangle { 0, x, y uv_vectors <0,0>, <1,0>, <0,1> } texture { uv_mapping pigment { checker } } }";
     let out = parse_text(src, "t.pov", ParseOptions::default());
     let scene = out.result.expect("valid scene");
@@ -357,7 +357,7 @@ fn uv_mapping_outside_meshes_is_unsupported() {
     assert_eq!(out.unsupported.len(), 1);
     assert_eq!(
         out.unsupported[0].message,
-        "uv_mapping on objects other than meshes is not supported yet"
+        "uv_mapping on objects other than meshes and spheres is not supported yet"
     );
 }
 

@@ -29,7 +29,7 @@ use glam::DVec3;
 use rovray_scene::{Shape, Transform};
 use std::sync::Arc;
 
-pub use basic::transform_box;
+pub use basic::{sphere_uv, transform_box};
 pub use isosurface::{end_block, set_shadow_rays, start_block, BlockCache, ClipTest, IsoCache};
 
 /// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).

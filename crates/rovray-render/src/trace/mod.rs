@@ -322,6 +322,12 @@ impl<'a> Tracer<'a> {
         };
         let uv = match &leaf.prim {
             crate::shapes::Primitive::Mesh(m) => Some(m.uv(hit.kind, p, leaf.transform.as_deref())),
+            crate::shapes::Primitive::Sphere { centre, .. } => Some(crate::shapes::sphere_uv(
+                p,
+                *centre,
+                leaf.transform.as_deref(),
+                mat.uv_transform.as_deref(),
+            )),
             _ => None,
         };
         let outer_uv = crate::pattern::set_surface_uv(uv);

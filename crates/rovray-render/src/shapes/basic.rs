@@ -200,6 +200,49 @@ pub fn box_slabs(p: DVec3, d: DVec3, c1: DVec3, c2: DVec3) -> Option<(f64, u32, 
     Some((tmin, smin as u32, tmax, smax as u32))
 }
 
+/// A sphere's uv coordinates at world hit `p`, as POV-Ray computes them for
+/// `uv_mapping`: longitude around y from +x (u) and latitude (v), both 0 to
+/// 1, of the direction from the centre, taken in the space before the
+/// object's transformations (`uv_transform`).
+pub fn sphere_uv(p: DVec3, centre: DVec3, transform: Option<&Transform>, uv_transform: Option<&Transform>) -> [f64; 2] {
+    let (q, c) = match uv_transform {
+        Some(u) => (
+            u.inverse_point(p),
+            u.inverse_point(transform.map_or(centre, |t| t.point(centre))),
+        ),
+        None => (p, centre),
+    };
+    let v = q - c;
+    let len = v.length();
+    if len == 0.0 {
+        return [0.0, 0.0];
+    }
+    let (x, y, z) = (v.x / len, v.y / len, v.z / len);
+    let phi = 0.5 + y.asin() / std::f64::consts::PI;
+    let r2 = x * x + z * z;
+    let theta = if r2 > 1e-10 {
+        let r = r2.sqrt();
+        let t = if z == 0.0 {
+            if x > 0.0 {
+                0.0
+            } else {
+                std::f64::consts::PI
+            }
+        } else {
+            let a = (x / r).acos();
+            if z < 0.0 {
+                std::f64::consts::TAU - a
+            } else {
+                a
+            }
+        };
+        t / std::f64::consts::TAU
+    } else {
+        0.0
+    };
+    [theta, phi]
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::Primitive;
@@ -264,47 +307,4 @@ mod tests {
         assert!((h[0] - 2f64.sqrt()).abs() < 1e-12);
         assert!(p.inside(DVec3::ZERO, None));
     }
-}
-
-/// A sphere's uv coordinates at world hit `p`, as POV-Ray computes them for
-/// `uv_mapping`: longitude around y from +x (u) and latitude (v), both 0 to
-/// 1, of the direction from the centre, taken in the space before the
-/// object's transformations (`uv_transform`).
-pub fn sphere_uv(p: DVec3, centre: DVec3, transform: Option<&Transform>, uv_transform: Option<&Transform>) -> [f64; 2] {
-    let (q, c) = match uv_transform {
-        Some(u) => (
-            u.inverse_point(p),
-            u.inverse_point(transform.map_or(centre, |t| t.point(centre))),
-        ),
-        None => (p, centre),
-    };
-    let v = q - c;
-    let len = v.length();
-    if len == 0.0 {
-        return [0.0, 0.0];
-    }
-    let (x, y, z) = (v.x / len, v.y / len, v.z / len);
-    let phi = 0.5 + y.asin() / std::f64::consts::PI;
-    let r2 = x * x + z * z;
-    let theta = if r2 > 1e-10 {
-        let r = r2.sqrt();
-        let t = if z == 0.0 {
-            if x > 0.0 {
-                0.0
-            } else {
-                std::f64::consts::PI
-            }
-        } else {
-            let a = (x / r).acos();
-            if z < 0.0 {
-                std::f64::consts::TAU - a
-            } else {
-                a
-            }
-        };
-        t / std::f64::consts::TAU
-    } else {
-        0.0
-    };
-    [theta, phi]
 }

@@ -348,6 +348,26 @@ fn light_groups_are_not_warned_about_as_small_csg() {
 }
 
 #[test]
+fn uv_mapping_and_material_map_errors_use_povray_wording() {
+    assert_eq!(
+        error("mesh { triangle { 0, x, y } pigment { checker } uv_mapping }"),
+        "uv_mapping must be specified before texture."
+    );
+    // povmap.png comes with povray-includes, which CI installs.
+    let options = ParseOptions {
+        library_paths: vec!["/usr/share/povray-3.7/include".into()],
+        ..ParseOptions::default()
+    };
+    let out = parse_text(
+        "box { 0, 1 texture { material_map { png \"povmap.png\" } } }",
+        "t.pov",
+        options,
+    );
+    let message = out.result.err().map(|d| d.message);
+    assert_eq!(message.as_deref(), Some("Expected 'texture', } found instead"));
+}
+
+#[test]
 fn uv_mapping_outside_meshes_is_unsupported() {
     let src = "box { 0, 1 pigment { uv_mapping checker } } \
                mesh { triangle { 0, x, y uv_vectors <0,0>, <1,0>, <0,1> } texture { uv_mapping pigment { checker } } }";

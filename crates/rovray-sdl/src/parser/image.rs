@@ -246,6 +246,9 @@ impl Parser {
             let t = self.next()?;
             use Keyword::*;
             match t.kind {
+                TokenKind::Punct(Punct::RBrace) if textures.as_deref().is_some_and(|l| l.is_empty()) => {
+                    return self.expected("'texture'", t);
+                }
                 TokenKind::Punct(Punct::RBrace) => break,
                 TokenKind::Keyword(Once) => settings.once = true,
                 TokenKind::Keyword(Interpolate) => {

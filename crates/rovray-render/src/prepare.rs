@@ -27,6 +27,8 @@ pub struct Material {
     /// The object's composed transformations, for the uv coordinates of
     /// spheres (None for other shapes).
     pub uv_transform: Option<Box<Transform>>,
+    /// Some texture of the object is uv-mapped: hits need uv coordinates.
+    pub uv_mapped: bool,
 }
 
 impl Material {
@@ -255,6 +257,9 @@ impl Builder {
                     _ => false,
                 };
                 let opaque = !texture.may_be_transparent() && !mesh_transparent;
+                let uv_mapped = texture.uses_uv_mapping()
+                    || o.interior_texture.as_ref().is_some_and(|t| t.uses_uv_mapping())
+                    || matches!(shape, Shape::Mesh(m) if m.textures.iter().any(|t| t.uses_uv_mapping()));
                 let interior = self.interior(&o.interior);
                 self.materials.push(Material {
                     texture,
@@ -267,6 +272,7 @@ impl Builder {
                         .uv_transform
                         .clone()
                         .filter(|_| matches!(prim, Primitive::Sphere { .. })),
+                    uv_mapped,
                 });
                 let inverse = o.flags.inverse;
                 let bounds = if inverse { None } else { prim.bounds(transform.as_ref()) };

@@ -203,12 +203,6 @@ impl HeightFieldShape {
         self.clips = clips;
     }
 
-    fn unclipped(&self, p: DVec3) -> bool {
-        self.clips
-            .iter()
-            .all(|c| c.prim.inside(p, c.transform.as_ref()) != c.inverted)
-    }
-
     /// Pushes the hits of `ray` (world space; local distances equal world
     /// ones because the local direction is not normalised).
     pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
@@ -448,7 +442,7 @@ impl HeightFieldShape {
     }
 
     fn push(&self, w: &mut Walk, t: f64, kind: u32) -> bool {
-        if !self.clips.is_empty() && !self.unclipped(w.ray.at(t)) {
+        if !self.clips.is_empty() && !super::isosurface::unclipped(&self.clips, w.ray.at(t)) {
             return false;
         }
         w.out.push(PrimHit { t, kind, param: 0.0 });

@@ -151,7 +151,8 @@ pub struct IsoShape {
     clips: Vec<ClipTest>,
 }
 
-/// One `clipped_by` shape, as the isosurface tests it.
+/// One `clipped_by` shape, as isosurfaces and height fields test it during
+/// their root search.
 #[derive(Clone, Debug)]
 pub struct ClipTest {
     /// Its geometry.
@@ -160,6 +161,13 @@ pub struct ClipTest {
     pub transform: Option<Transform>,
     /// `inverse`: the outside counts.
     pub inverted: bool,
+}
+
+/// Whether a world point survives every clip shape.
+pub fn unclipped(clips: &[ClipTest], p: DVec3) -> bool {
+    clips
+        .iter()
+        .all(|c| c.prim.inside(p, c.transform.as_ref()) != c.inverted)
 }
 
 impl Clone for IsoShape {
@@ -307,11 +315,8 @@ impl IsoShape {
         self.clips = clips;
     }
 
-    /// Whether a world point survives the clip shapes.
     fn unclipped(&self, p: DVec3) -> bool {
-        self.clips
-            .iter()
-            .all(|c| c.prim.inside(p, c.transform.as_ref()) != c.inverted)
+        unclipped(&self.clips, p)
     }
 
     fn f(&self, q: DVec3) -> f64 {

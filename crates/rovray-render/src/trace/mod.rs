@@ -320,7 +320,9 @@ impl<'a> Tracer<'a> {
             weight,
             stack,
         };
+        // uv coordinates, for the objects that have uv-mapped textures.
         let uv = match &leaf.prim {
+            _ if !mat.uv_mapped => None,
             crate::shapes::Primitive::Mesh(m) => Some(m.uv(hit.kind, p, leaf.transform.as_deref())),
             crate::shapes::Primitive::Sphere { centre, .. } => Some(crate::shapes::sphere_uv(
                 p,

@@ -22,8 +22,26 @@ usage:
       the scene uses; 3: valid, but uses features rovray does not render yet
       (listed); 1: the scene has an error.
 
+rovray's own options (for rendering and for check):
+  --io-unrestricted       scenes may read and write files anywhere
+  --io-read-only          scenes may not write files
+  --max-macro-depth=N     nested macro calls and include files (1000)
+  --max-include-depth=N   nested include files (64)
+  --max-loop-iterations=N #while/#for iterations in one parse (100000000)
+  --max-array-elements=N  elements in one array (50000000)
+  --max-string-length=N   characters in one string (16777216)
+  --max-nesting=N         parentheses, blocks and objects inside each other (1000)
+  --max-object-depth=N    objects inside objects, however built (200)
+  --max-memory=MIB        memory while the scene is evaluated (8192)
+  --max-pixels=N          pixels in the image (100000000)
+  --max-trace-level=N     largest max_trace_level a scene may ask for (256)
+
 exit status: 0 success, 1 error, 3 unsupported feature.
 ";
+
+/// Counts allocations, so that `--max-memory` can stop a runaway scene.
+#[global_allocator]
+static ALLOCATOR: rovray_sdl::memory::CountingAllocator = rovray_sdl::memory::CountingAllocator;
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

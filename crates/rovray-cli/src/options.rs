@@ -71,8 +71,15 @@ pub struct Options {
     pub verbose: bool,
     /// Options accepted but without effect in rovray, for a note.
     pub ignored: Vec<String>,
-    /// `--io-unrestricted`: scenes may read and write files anywhere.
-    pub io_unrestricted: bool,
+    /// File access: `--io-unrestricted` lifts POV-Ray's restrictions,
+    /// `--io-read-only` forbids writing.
+    pub io_policy: rovray_sdl::IoPolicy,
+    /// Evaluator limits (`--max-nesting=N` and the others).
+    pub limits: rovray_sdl::Limits,
+    /// Largest image, in pixels (`--max-pixels=N`).
+    pub max_pixels: u64,
+    /// Largest `max_trace_level` a scene may ask for (`--max-trace-level=N`).
+    pub max_trace_level: u32,
 }
 
 impl Default for Options {
@@ -104,7 +111,10 @@ impl Default for Options {
             quality: 9,
             verbose: true,
             ignored: Vec::new(),
-            io_unrestricted: false,
+            io_policy: rovray_sdl::IoPolicy::Restricted,
+            limits: rovray_sdl::Limits::default(),
+            max_pixels: 100_000_000,
+            max_trace_level: 256,
         }
     }
 }
@@ -129,6 +139,16 @@ fn parse_bool(v: &str) -> bool {
         || ["on", "true", "yes", "1"]
             .iter()
             .any(|t| t.starts_with(&v) || v.starts_with(t))
+}
+
+/// The positive number of a `--max-…=N` option.
+fn limit<T: std::str::FromStr + PartialOrd + Default>(v: &str, option: &str) -> Result<T, String> {
+    match v.trim().parse::<T>() {
+        Ok(n) if n > T::default() => Ok(n),
+        _ => Err(format!(
+            "--{option} needs a positive whole number, as in --{option}=1000"
+        )),
+    }
 }
 
 fn num<T: std::str::FromStr>(v: &str, what: &str) -> Result<T, String> {
@@ -161,9 +181,8 @@ impl Options {
 
     /// One command-line word.
     fn argument(&mut self, a: &str) -> Result<(), String> {
-        if a == "--io-unrestricted" {
-            self.io_unrestricted = true;
-            return Ok(());
+        if let Some(long) = a.strip_prefix("--") {
+            return self.long_option(long);
         }
         if a.starts_with('+') || a.starts_with('-') {
             return self.switch(a);
@@ -184,6 +203,28 @@ impl Options {
             _ => (a, None),
         };
         self.read_ini(Path::new(file), section)
+    }
+
+    /// A `--name` or `--name=value` option of rovray's own.
+    fn long_option(&mut self, a: &str) -> Result<(), String> {
+        let (name, value) = a.split_once('=').unwrap_or((a, ""));
+        let l = &mut self.limits;
+        match name {
+            "io-unrestricted" => self.io_policy = rovray_sdl::IoPolicy::Unrestricted,
+            "io-read-only" => self.io_policy = rovray_sdl::IoPolicy::ReadOnly,
+            "max-macro-depth" => l.max_macro_depth = limit(value, name)?,
+            "max-include-depth" => l.max_include_depth = limit(value, name)?,
+            "max-loop-iterations" => l.max_loop_iterations = limit(value, name)?,
+            "max-array-elements" => l.max_array_elements = limit(value, name)?,
+            "max-string-length" => l.max_string_len = limit(value, name)?,
+            "max-nesting" => l.max_nesting = limit(value, name)?,
+            "max-object-depth" => l.max_object_depth = limit(value, name)?,
+            "max-memory" => l.max_memory = limit::<usize>(value, name)?.saturating_mul(1 << 20),
+            "max-pixels" => self.max_pixels = limit(value, name)?,
+            "max-trace-level" => self.max_trace_level = limit(value, name)?,
+            _ => return Err(format!("unknown option --{name}")),
+        }
+        Ok(())
     }
 
     /// Reads an INI file; options in `[sections]` apply only to the requested one.

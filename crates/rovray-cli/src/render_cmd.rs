@@ -67,6 +67,13 @@ pub fn render(args: &[String]) -> ExitCode {
         eprintln!("rovray: image size {}x{} is out of range", o.width, o.height);
         return ExitCode::from(1);
     }
+    if o.width as u64 * o.height as u64 > o.max_pixels {
+        eprintln!(
+            "rovray: image size {}x{} is more than {} pixels (limit --max-pixels)",
+            o.width, o.height, o.max_pixels
+        );
+        return ExitCode::from(1);
+    }
     if let Some(n) = o.threads {
         let _ = rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global();
     }
@@ -76,7 +83,14 @@ pub fn render(args: &[String]) -> ExitCode {
     if let Err(code) = report(&out, o.verbose) {
         return code;
     }
-    let scene = out.result.expect("checked above");
+    let mut scene = out.result.expect("checked above");
+    if scene.settings.max_trace_level > o.max_trace_level {
+        eprintln!(
+            "rovray: warning: max_trace_level {} is above the limit; using {} (--max-trace-level)",
+            scene.settings.max_trace_level, o.max_trace_level
+        );
+        scene.settings.max_trace_level = o.max_trace_level;
+    }
 
     let t1 = Instant::now();
     let bar = ProgressBar::new(1);
@@ -177,15 +191,23 @@ fn write_stdout(img: &rovray_render::Image, f: Format, enc: &Encoding, alpha: bo
 }
 
 /// `rovray check FILE...`.
-pub fn check(files: &[String]) -> ExitCode {
+pub fn check(args: &[String]) -> ExitCode {
+    let (flags, files): (Vec<String>, Vec<String>) = args.iter().cloned().partition(|a| a.starts_with("--"));
+    let o = match Options::from_args(&flags, false) {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("rovray check: {e}");
+            return ExitCode::from(1);
+        }
+    };
     if files.is_empty() {
         eprintln!("rovray check: no scene files given");
         return ExitCode::from(1);
     }
     let mut worst = 0u8;
-    for f in files {
+    for f in &files {
         let path = PathBuf::from(f);
-        let opts = parse_options(&Options::default(), &path);
+        let opts = parse_options(&o, &path);
         let out = rovray_sdl::parse_file(&path, opts);
         let code = match report(&out, false) {
             Ok(()) => 0,

@@ -37,12 +37,8 @@ pub fn parse_options(o: &Options, input: &Path) -> ParseOptions {
         clocks: (0.0, 0.0, 0.0),
         declares: o.declares.clone(),
         version: o.version.map(|v| (v * 100.0 + 0.5) as u32),
-        limits: Default::default(),
-        io_policy: if o.io_unrestricted {
-            rovray_sdl::IoPolicy::Unrestricted
-        } else {
-            rovray_sdl::IoPolicy::Restricted
-        },
+        limits: o.limits.clone(),
+        io_policy: o.io_policy.clone(),
         services: Some(rovray_sdl::Services(std::rc::Rc::new(rovray_render::Services::new()))),
     }
 }

@@ -104,14 +104,25 @@ impl Diagnostic {
         };
         let mut labels = vec![Label::primary(self.span.file.0 as usize, range(self.span))];
         let mut notes = self.notes.clone();
-        for origin in &self.origins {
+        for (k, (origin, repeats)) in chain(&self.origins).into_iter().enumerate() {
+            if k == SHOWN_ORIGINS / 2 && self.origins.len() > SHOWN_ORIGINS {
+                notes.push(String::from("…"));
+            }
+            let times = if repeats > 1 {
+                format!(" ({repeats} times in a row)")
+            } else {
+                String::new()
+            };
             match origin {
                 Origin::Macro { name, call } => {
                     labels.push(
                         Label::secondary(call.file.0 as usize, range(*call))
-                            .with_message(format!("in this call of macro `{name}`")),
+                            .with_message(format!("in this call of macro `{name}`{times}")),
                     );
-                    notes.push(format!("in macro `{name}` called at {}", sources.describe(*call)));
+                    notes.push(format!(
+                        "in macro `{name}` called at {}{times}",
+                        sources.describe(*call)
+                    ));
                 }
                 Origin::Include { name, at } => {
                     labels.push(
@@ -133,6 +144,25 @@ impl Diagnostic {
         let body = rich.split_once('\n').map_or("", |(_, rest)| rest);
         format!("{}: {name}: {}\n{body}", sources.describe(self.span), self.message)
     }
+}
+
+/// Origins shown at most: the innermost and outermost halves.
+const SHOWN_ORIGINS: usize = 12;
+
+/// The origins with runs of the same one (a recursing macro) counted once,
+/// cut to the innermost and outermost when there are many.
+fn chain(origins: &[Origin]) -> Vec<(&Origin, usize)> {
+    let mut runs: Vec<(&Origin, usize)> = Vec::new();
+    for o in origins {
+        match runs.last_mut() {
+            Some((last, n)) if *last == o => *n += 1,
+            _ => runs.push((o, 1)),
+        }
+    }
+    if runs.len() > SHOWN_ORIGINS {
+        runs.drain(SHOWN_ORIGINS / 2..runs.len() - SHOWN_ORIGINS / 2);
+    }
+    runs
 }
 
 fn range(span: Span) -> Range<usize> {

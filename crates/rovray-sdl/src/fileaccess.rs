@@ -22,6 +22,8 @@ pub enum IoPolicy {
     Restricted,
     /// No checks (the user lifted the restrictions).
     Unrestricted,
+    /// Reads as `Restricted`, and no writing at all (the user tightened them).
+    ReadOnly,
 }
 
 /// The folders a parse may read from and write to.
@@ -103,6 +105,12 @@ impl FileAccess {
 
     /// Why writing `path` is not allowed, if it is not.
     pub fn check_write(&self, path: &Path) -> Result<(), String> {
+        if self.policy == IoPolicy::ReadOnly {
+            return Err(format!(
+                "{} may not be written: writing files is turned off (--io-read-only)",
+                path.display()
+            ));
+        }
         self.check(path, &self.write_roots, "written")
     }
 
@@ -151,6 +159,16 @@ mod tests {
         assert!(a.check_write(&scene.join("out.txt")).is_ok());
         assert!(a.check_write(&std::env::temp_dir().join("x.txt")).is_ok());
         assert!(a.check_write(Path::new("/usr/lib/evil.so")).is_err());
+    }
+
+    #[test]
+    fn read_only_allows_reads_and_refuses_every_write() {
+        let dir = std::env::temp_dir().join(format!("rovray-read-only-{}", std::process::id()));
+        let a = FileAccess::new(IoPolicy::ReadOnly, &dir, &dir, &[]);
+        assert!(a.check_read(&dir.join("scene.inc")).is_ok());
+        assert!(a.check_read(Path::new("/etc/passwd")).is_err());
+        let e = a.check_write(&dir.join("out.txt")).unwrap_err();
+        assert!(e.contains("--io-read-only"), "{e}");
     }
 
     #[test]

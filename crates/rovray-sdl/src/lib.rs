@@ -16,6 +16,7 @@ pub mod keywords;
 pub mod lexer;
 pub mod limits;
 mod lower;
+pub mod memory;
 mod parser;
 pub mod source;
 mod symbols;

@@ -188,7 +188,7 @@ impl Parser {
             return self.err(
                 at,
                 format!(
-                    "more than {} loop iterations; is this loop endless?",
+                    "more than {} loop iterations; is this loop endless? (limit --max-loop-iterations)",
                     self.options.limits.max_loop_iterations
                 ),
             );
@@ -671,7 +671,9 @@ impl Parser {
             .iter()
             .filter(|c| matches!(c.kind, CursorKind::Include { .. }))
             .count();
-        if includes >= self.options.limits.max_include_depth || self.cursors.len() >= self.options.limits.max_nesting {
+        if includes >= self.options.limits.max_include_depth
+            || self.cursors.len() >= self.options.limits.max_macro_depth
+        {
             return self.err(span, "Too many nested include files.");
         }
         let Some(path) = self.find_include(&name) else {

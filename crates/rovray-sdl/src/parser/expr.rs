@@ -257,6 +257,11 @@ impl Parser {
             return self.parse_member(n);
         }
         let t = self.next()?;
+        self.nested(t.span, |p| p.parse_factor_from(t))
+    }
+
+    /// A factor starting at token `t`.
+    fn parse_factor_from(&mut self, t: Tok) -> PResult<Num> {
         match t.kind {
             TokenKind::Punct(Punct::Plus) => self.parse_factor(),
             TokenKind::Punct(Punct::Minus) => {
@@ -566,7 +571,7 @@ impl Parser {
                 return self.err(
                     kw.span,
                     format!(
-                        "array of more than {} elements (limit; settable on the command line)",
+                        "array of more than {} elements (limit --max-array-elements)",
                         self.options.limits.max_array_elements
                     ),
                 )

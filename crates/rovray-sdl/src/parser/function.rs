@@ -366,6 +366,11 @@ impl Parser {
     /// An operand with at most one sign in front.
     fn unary(&mut self, names: &mut Names) -> PResult<Node> {
         let t = self.peek()?;
+        self.nested(t.span, |p| p.unary_from(t, names))
+    }
+
+    /// An operand with at most one sign in front, starting at token `t`.
+    fn unary_from(&mut self, t: Tok, names: &mut Names) -> PResult<Node> {
         if t.is(Punct::Minus) {
             self.next()?;
             return Ok(Node::Neg(Box::new(self.operand(names)?)));

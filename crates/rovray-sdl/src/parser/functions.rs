@@ -1,7 +1,6 @@
 //! Built-in constants and functions of scene expressions (float, vector and
 //! string functions), with POV-Ray's argument conventions and edge cases.
 
-use super::expr::decode_escapes;
 use super::stream::Tok;
 use super::{PResult, Parser};
 use crate::diagnostic::Diagnostic;
@@ -552,9 +551,14 @@ impl Parser {
         })(self)?;
         self.args_close()?;
         if s.len() > self.options.limits.max_string_len {
-            return Err(self.diag(Diagnostic::error(t.span, "String too long.")));
+            return Err(self.diag(Diagnostic::error(
+                t.span,
+                format!(
+                    "String too long: more than {} characters (limit --max-string-length)",
+                    self.options.limits.max_string_len
+                ),
+            )));
         }
-        let _ = decode_escapes;
         Ok(s)
     }
 }

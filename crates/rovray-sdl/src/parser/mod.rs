@@ -16,6 +16,7 @@ mod expr;
 mod fileio;
 mod function;
 mod functions;
+mod guard;
 mod heightfield;
 mod image;
 mod isosurface;
@@ -169,6 +170,8 @@ pub struct Parser {
     /// `seed()` streams.
     random_streams: Vec<u32>,
     loop_iterations: u64,
+    /// Recursive constructs open right now (`Limits::max_nesting`).
+    nesting: usize,
     /// Nesting of `{ }` in the tokens read so far.
     brace_depth: i64,
     /// Nesting of `( )` and `[ ]` in the tokens read so far.
@@ -247,6 +250,7 @@ impl Parser {
             unsupported: Vec::new(),
             random_streams: Vec::new(),
             loop_iterations: 0,
+            nesting: 0,
             brace_depth: 0,
             group_depth: 0,
             skipping: false,

@@ -60,6 +60,11 @@ impl Parser {
     /// An object statement (its keyword is the next token).
     pub(super) fn parse_object(&mut self) -> PResult<Object> {
         let t = self.next()?;
+        self.nested(t.span, |p| p.parse_object_from(t))
+    }
+
+    /// An object statement whose keyword `t` has been read.
+    fn parse_object_from(&mut self, t: Tok) -> PResult<Object> {
         use Keyword::*;
         let Some(k) = t.keyword() else {
             return self.expected("'object'", t);

@@ -99,8 +99,7 @@ impl Parser {
             TokenKind::Keyword(k) if is_object_keyword(k) => {
                 self.unget(t);
                 let o = self.parse_object()?;
-                self.add_object(o);
-                Ok(())
+                self.add_object(o)
             }
             TokenKind::Keyword(Camera) => {
                 if self.camera_seen {
@@ -140,10 +139,7 @@ impl Parser {
                 self.directive(k, t)
             }
             TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
-                Some(Value::Object(o)) => {
-                    self.add_object((*o).clone());
-                    Ok(())
-                }
+                Some(Value::Object(o)) => self.add_object((*o).clone()),
                 _ => self.expected("'object or directive'", t),
             },
             _ => self.expected("'object or directive'", t),
@@ -152,7 +148,8 @@ impl Parser {
 
     /// Finishes an object (default textures, inheritance) and adds it and
     /// the light sources inside it to the scene.
-    fn add_object(&mut self, o: Object) {
+    fn add_object(&mut self, o: Object) -> PResult<()> {
+        self.check_object_depth(&o)?;
         let default = Rc::new(self.defaults.texture());
         let (object, lights) = lower_object(o, &default, &mut self.light_groups);
         self.scene.lights.extend(lights);
@@ -160,10 +157,11 @@ impl Parser {
             if let Some(span) = uv_mapped_non_mesh(&object) {
                 let d = Diagnostic::unsupported(span, "uv_mapping on objects other than meshes and spheres");
                 self.unsupported.push(*self.diag(d));
-                return;
+                return Ok(());
             }
             self.scene.objects.push(object);
         }
+        Ok(())
     }
 
     /// A value declared from a scene keyword (`#declare P = pigment { … }`).

@@ -725,12 +725,12 @@ impl Parser {
     /// Reads a macro call's arguments and starts reading its body.
     fn invoke_macro(&mut self, def: Rc<MacroDef>, name_tok: Tok) -> PResult<()> {
         let name = self.interner.name(def.name).to_string();
-        if self.cursors.len() >= self.options.limits.max_nesting {
+        if self.cursors.len() >= self.options.limits.max_macro_depth {
             return self.err(
                 name_tok.span,
                 format!(
-                    "Too many nested macro calls and include files (limit {}); is `{name}` recursing without end?",
-                    self.options.limits.max_nesting
+                    "Too many nested macro calls and include files (limit --max-macro-depth={}); is `{name}` recursing without end?",
+                    self.options.limits.max_macro_depth
                 ),
             );
         }

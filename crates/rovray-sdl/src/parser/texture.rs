@@ -152,6 +152,12 @@ impl Parser {
 
     /// `pigment { … }` after the `{`, starting from `base`.
     pub(super) fn parse_pigment_body(&mut self, base: Pigment) -> PResult<Pigment> {
+        let at = self.peek()?.span;
+        self.nested(at, |p| p.parse_pigment_body_nested(base))
+    }
+
+    /// The body itself, one nesting level deeper.
+    fn parse_pigment_body_nested(&mut self, base: Pigment) -> PResult<Pigment> {
         self.pigment_until(base, Punct::RBrace)
     }
 
@@ -283,6 +289,12 @@ impl Parser {
 
     /// `normal { … }` after the `{`, starting from `base`.
     pub(super) fn parse_normal_body(&mut self, base: Option<Normal>) -> PResult<Normal> {
+        let at = self.peek()?.span;
+        self.nested(at, |p| p.parse_normal_body_nested(base))
+    }
+
+    /// The body itself, one nesting level deeper.
+    fn parse_normal_body_nested(&mut self, base: Option<Normal>) -> PResult<Normal> {
         self.normal_until(base, Punct::RBrace)
     }
 
@@ -662,6 +674,12 @@ impl Parser {
 
     /// `texture { … }` after the `{`.
     pub(super) fn parse_texture_body(&mut self) -> PResult<Texture> {
+        let at = self.peek()?.span;
+        self.nested(at, |p| p.parse_texture_body_nested())
+    }
+
+    /// The body itself, one nesting level deeper.
+    fn parse_texture_body_nested(&mut self) -> PResult<Texture> {
         self.texture_body_until(Punct::RBrace)
     }
 

@@ -2,4 +2,5 @@
 //! harness: POV-Ray's switches, INI files, and how they become settings.
 
 pub mod options;
+pub mod resume;
 pub mod settings;

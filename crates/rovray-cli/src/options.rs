@@ -76,6 +76,8 @@ pub struct Options {
     pub io_policy: rovray_sdl::IoPolicy,
     /// Evaluator limits (`--max-nesting=N` and the others).
     pub limits: rovray_sdl::Limits,
+    /// `+C`: continue an interrupted render from its state file.
+    pub continue_trace: bool,
     /// Largest image, in pixels (`--max-pixels=N`).
     pub max_pixels: u64,
     /// Largest `max_trace_level` a scene may ask for (`--max-trace-level=N`).
@@ -113,6 +115,7 @@ impl Default for Options {
             ignored: Vec::new(),
             io_policy: rovray_sdl::IoPolicy::Restricted,
             limits: rovray_sdl::Limits::default(),
+            continue_trace: false,
             max_pixels: 100_000_000,
             max_trace_level: 256,
         }
@@ -298,6 +301,7 @@ impl Options {
             "work_threads" => self.threads = Some(num(v, k)?),
             "quality" => self.quality = num(v, k)?,
             "verbose" => self.verbose = parse_bool(v),
+            "continue_trace" => self.continue_trace = parse_bool(v),
             "file_gamma" => self.file_gamma = gamma(v)?,
             "include_ini" => self.read_ini(Path::new(v), None)?,
             "display"
@@ -330,7 +334,6 @@ impl Options {
             | "subset_start_frame"
             | "subset_end_frame"
             | "frame_step"
-            | "continue_trace"
             | "create_ini"
             | "high_reproducibility"
             | "preview_start_size"
@@ -444,10 +447,11 @@ impl Options {
             self.quality = num(&val(1), "+Q")?;
         } else if is!("V") {
             self.verbose = on;
+        } else if s.len() == 2 && is!("C") {
+            self.continue_trace = on;
         } else if is!("D")
             || is!("P")
             || is!("X")
-            || is!("C")
             || is!("B")
             || is!("MB")
             || is!("UR")

@@ -1,15 +1,20 @@
-//! The render and check commands: options → parse → report → render →
-//! atomic write → statistics.
+//! The render and check commands: options → parse → report → render
+//! (interruptible, resumable) → atomic write → statistics.
 
 use crate::EXIT_UNSUPPORTED;
 use indicatif::{ProgressBar, ProgressStyle};
 use rovray_cli::options::{Options, Output};
+use rovray_cli::resume;
 use rovray_cli::settings::{parse_options, render_options};
-use rovray_render::{Encoding, Format};
+use rovray_render::{Encoding, Format, RenderControl};
 use rovray_sdl::{Kind, ParseOutcome};
+use signal_hook::consts::SIGINT;
+use std::collections::HashMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 use std::time::Instant;
 
 /// Prints warnings and unsupported features; returns whether the scene can be rendered.
@@ -103,31 +108,70 @@ pub fn render(args: &[String]) -> ExitCode {
         bar.set_position(done as u64);
     };
     let opts = render_options(&o);
-    let rendered = rovray_render::render(&scene, &opts, &progress);
+    let target = match &o.output {
+        _ if !o.output_to_file => None,
+        Output::Stdout => None,
+        Output::File(p) => Some(with_extension(p, o.format)),
+        Output::Default => {
+            let stem = input.file_stem().unwrap_or_default();
+            Some(PathBuf::from(stem).with_extension(extension(o.format)))
+        }
+    };
+    // Ctrl-C stops the render between blocks and saves what is finished
+    // next to the image; a second Ctrl-C ends rovray at once.
+    let state = target.as_deref().map(resume::state_path);
+    let key = resume::render_key(
+        out.sources.files().iter().map(|f| f.text.as_str()),
+        &format!("{opts:?} {:?} {:?} {:?}", o.limits, o.max_trace_level, o.version),
+    );
+    let stop = Arc::new(AtomicBool::new(false));
+    let _ = signal_hook::flag::register_conditional_shutdown(SIGINT, 130, Arc::clone(&stop));
+    let _ = signal_hook::flag::register(SIGINT, Arc::clone(&stop));
+    let control = RenderControl {
+        stop: Some(&stop),
+        finished: match &state {
+            Some(path) if o.continue_trace => resume::load(path, key),
+            _ => HashMap::new(),
+        },
+    };
+    if o.continue_trace && o.verbose && !control.finished.is_empty() {
+        eprintln!("rovray: continuing: {} blocks already rendered", control.finished.len());
+    }
+    let rendered = match rovray_render::render_resumable(&scene, &opts, &progress, &control) {
+        Ok(r) => r,
+        Err(interrupted) => {
+            bar.finish_and_clear();
+            let saved = match &state {
+                Some(path) if !interrupted.finished.is_empty() => resume::save(path, key, &interrupted.finished)
+                    .map(|_| format!("; saved to {}, continue with +C", path.display())),
+                _ => Ok(String::new()),
+            };
+            match saved {
+                Ok(note) => eprintln!(
+                    "rovray: interrupted after {} of {} blocks; no image written{note}",
+                    interrupted.finished.len(),
+                    interrupted.total
+                ),
+                Err(e) => eprintln!("rovray: interrupted; {e}"),
+            }
+            return ExitCode::from(130);
+        }
+    };
     bar.finish_and_clear();
     let render_time = t1.elapsed();
 
     if o.output_to_file {
         let enc = Encoding::for_scene(scene.settings.assumed_gamma, scene.version, o.file_gamma);
-        let result = match &o.output {
-            Output::Stdout => write_stdout(&rendered.image, o.format, &enc, o.alpha, o.bits),
-            Output::File(p) => write_atomic(
-                &rendered.image,
-                &with_extension(p, o.format),
-                o.format,
-                &enc,
-                o.alpha,
-                o.bits,
-            ),
-            Output::Default => {
-                let stem = input.file_stem().unwrap_or_default();
-                let p = PathBuf::from(stem).with_extension(extension(o.format));
-                write_atomic(&rendered.image, &p, o.format, &enc, o.alpha, o.bits)
-            }
+        let result = match &target {
+            None => write_stdout(&rendered.image, o.format, &enc, o.alpha, o.bits),
+            Some(p) => write_atomic(&rendered.image, p, o.format, &enc, o.alpha, o.bits),
         };
         if let Err(e) = result {
             eprintln!("rovray: {e}");
             return ExitCode::from(1);
+        }
+        if let Some(path) = &state {
+            let _ = std::fs::remove_file(path);
         }
     }
     if o.verbose {

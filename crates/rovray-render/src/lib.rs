@@ -36,7 +36,8 @@ use camera::CameraRays;
 use prepare::PreparedScene;
 use rayon::prelude::*;
 use rovray_scene::{Rgb, Scene};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use trace::{TraceColour, Tracer};
 
 /// POV-Ray's render block size.
@@ -91,6 +92,41 @@ impl From<TraceColour> for Pixel {
 
 /// Renders `scene`; `progress(done, total)` is called as blocks finish.
 pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usize) + Sync)) -> Rendered {
+    match render_resumable(scene, opts, progress, &RenderControl::default()) {
+        Ok(r) => r,
+        Err(_) => unreachable!("a render without a stop flag is never interrupted"),
+    }
+}
+
+/// What lets a render stop early (Ctrl-C) and continue later (`+C`).
+#[derive(Default)]
+pub struct RenderControl<'a> {
+    /// Set to stop: blocks not yet started are skipped.
+    pub stop: Option<&'a AtomicBool>,
+    /// Blocks finished by an earlier, interrupted render of the same scene
+    /// and options, by block index (row-major over the image's blocks);
+    /// they are taken as they are instead of being rendered again.
+    pub finished: HashMap<u32, Vec<Pixel>>,
+}
+
+/// A render stopped before the end: the blocks finished so far, which
+/// [`RenderControl::finished`] takes to complete it later.
+pub struct Interrupted {
+    /// Finished blocks by index.
+    pub finished: HashMap<u32, Vec<Pixel>>,
+    /// Blocks in the image.
+    pub total: usize,
+}
+
+/// [`render`] under `control`: stops when its flag is set, and reuses the
+/// blocks an interrupted render finished. Scenes with isosurfaces, whose
+/// blocks depend on the ones before, reuse none (they render afresh).
+pub fn render_resumable(
+    scene: &Scene,
+    opts: &RenderOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+    control: &RenderControl,
+) -> Result<Rendered, Interrupted> {
     let prepared = PreparedScene::new(scene);
     let (w, h) = (opts.width, opts.height);
     let bx = w.div_ceil(BLOCK);
@@ -166,10 +202,34 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
         progress(n.min(total), total);
         (px, tracer.stats, shapes::end_block())
     };
-    let mut results: Vec<(Vec<Pixel>, RayStats, shapes::BlockCache)> = blocks
+    let reuse = !prepared.order_dependent;
+    let stopped = || control.stop.is_some_and(|f| f.load(Ordering::Relaxed));
+    let outcomes: Vec<Option<(Vec<Pixel>, RayStats, shapes::BlockCache)>> = blocks
         .par_iter()
-        .map(|b| render_block(b, shapes::IsoCache::default()))
+        .enumerate()
+        .map(|(k, b)| {
+            let earlier = control
+                .finished
+                .get(&(k as u32))
+                .filter(|px| reuse && px.len() == block_len(*b, w, h));
+            if let Some(px) = earlier {
+                let n = done.fetch_add(1, Ordering::Relaxed) + 1;
+                progress(n.min(total), total);
+                return Some((px.clone(), RayStats::default(), shapes::BlockCache::default()));
+            }
+            (!stopped()).then(|| render_block(b, shapes::IsoCache::default()))
+        })
         .collect();
+    if outcomes.iter().any(Option::is_none) {
+        let finished = outcomes
+            .into_iter()
+            .enumerate()
+            .filter(|_| reuse)
+            .filter_map(|(k, o)| o.map(|(px, _, _)| (k as u32, px)))
+            .collect();
+        return Err(Interrupted { finished, total });
+    }
+    let mut results: Vec<(Vec<Pixel>, RayStats, shapes::BlockCache)> = outcomes.into_iter().flatten().collect();
     // Isosurfaces carry a cache from ray to ray that changes what is drawn,
     // and POV-Ray renders with one thread carry it from block to block. A
     // block's first cache lookup is the only one the incoming cache can
@@ -201,5 +261,12 @@ pub fn render(scene: &Scene, opts: &RenderOptions, progress: &(dyn Fn(usize, usi
             image.pixels[(y * w + x) as usize] = *p;
         }
     }
-    Rendered { image, stats }
+    Ok(Rendered { image, stats })
+}
+
+/// Pixels in block `(i, j)` of a `w × h` image.
+fn block_len((i, j): (u32, u32), w: u32, h: u32) -> usize {
+    let bw = ((i + 1) * BLOCK).min(w) - i * BLOCK;
+    let bh = ((j + 1) * BLOCK).min(h) - j * BLOCK;
+    (bw * bh) as usize
 }

@@ -18,6 +18,10 @@ use rovray_scene::{AreaLight, Finish, Irid, LightKind, LightSource, Rgb, Texture
 const SHADOW_TOLERANCE: f64 = 1e-3;
 /// Nearest hit of a `projected_through` object that counts.
 const PROJECTION_MIN_DEPTH: f64 = 1e-4;
+
+/// Transparent surfaces one shadow ray passes at most: far beyond any real
+/// scene, it stops rays that degenerate geometry would keep busy for ever.
+const MAX_SHADOW_SURFACES: u32 = 10_000;
 /// Area-light corners differing by more than this are refined.
 const AREA_THRESHOLD: f32 = 0.1;
 
@@ -411,6 +415,10 @@ impl Tracer<'_> {
         lc: Rgb,
         stack: &InteriorStack,
     ) -> Rgb {
+        // A light at an infinite or undefined distance lights nothing.
+        if !dist.is_finite() {
+            return Rgb::BLACK;
+        }
         let mut limit = dist - SHADOW_TOLERANCE;
         if let Some(node) = &self.prepared.projections[index] {
             let ray = Ray::new(p, l);
@@ -493,6 +501,7 @@ impl Tracer<'_> {
         let mut remaining = limit;
         let mut to_light = dist;
         let mut inside = *stack;
+        let mut surfaces = 0;
         loop {
             let ray = Ray::new(origin, l);
             self.stats.shadow += 1;
@@ -556,7 +565,12 @@ impl Tracer<'_> {
             } else {
                 inside.push(mat.interior);
             }
-            if colour.is_near_zero(1e-10) {
+            // Degenerate geometry (coordinates so large that the step
+            // rounds away, shapes that report a hit everywhere) would keep
+            // the ray meeting surfaces for ever: call it blocked.
+            surfaces += 1;
+            self.shadow_budget = self.shadow_budget.saturating_sub(1);
+            if colour.is_near_zero(1e-10) || q == origin || surfaces > MAX_SHADOW_SURFACES || self.shadow_budget == 0 {
                 return Rgb::BLACK;
             }
             origin = q;

@@ -140,7 +140,18 @@ pub struct Tracer<'a> {
     shadow_cache: Vec<[Option<u32>; 2]>,
     /// Position in the media's own random sequence.
     media_random_index: usize,
+    /// Transparent surfaces the shadow rays of the current camera ray may
+    /// still pass; when spent, shadow rays count as blocked.
+    pub(crate) shadow_budget: u32,
 }
+
+/// Transparent surfaces all the shadow rays of one camera ray's tree pass
+/// at most: bounds the work degenerate geometry can cause per pixel.
+const SHADOW_SURFACES_PER_CAMERA_RAY: u32 = 200_000;
+
+/// Surfaces being shaded inside each other at most (rays continued straight
+/// through surfaces do not raise the trace level); no real scene comes near.
+const MAX_NESTED_SURFACES: usize = 1000;
 
 /// 1 − f − t (3.7) or the legacy formula.
 fn opacity(c: Rgbft, modern: bool) -> f32 {
@@ -185,6 +196,7 @@ impl<'a> Tracer<'a> {
             depth: 0,
             shadow_cache: vec![[None; 2]; scene.lights.len()],
             media_random_index: 0,
+            shadow_budget: SHADOW_SURFACES_PER_CAMERA_RAY,
         }
     }
 
@@ -214,6 +226,7 @@ impl<'a> Tracer<'a> {
     /// Traces a camera ray.
     pub fn trace_camera_ray(&mut self, ray: &Ray, stack: &InteriorStack) -> TraceColour {
         self.stats.camera += 1;
+        self.shadow_budget = SHADOW_SURFACES_PER_CAMERA_RAY;
         self.trace(ray, RayKind::Image, 0, 1.0, stack, false)
     }
 
@@ -231,9 +244,31 @@ impl<'a> Tracer<'a> {
         continued: bool,
     ) -> TraceColour {
         let settings = &self.scene.settings;
-        if level >= settings.max_trace_level || weight < settings.adc_bailout {
+        // NaN weights (degenerate textures) stop like tiny ones; rays that
+        // continue through surface after surface without raising the level
+        // stop at the nesting cap, on a stack that grows as they go deeper.
+        if level >= settings.max_trace_level
+            || weight.is_nan()
+            || weight < settings.adc_bailout
+            || self.depth >= MAX_NESTED_SURFACES
+        {
             return TraceColour::default();
         }
+        stacker::maybe_grow(64 * 1024, 1024 * 1024, || {
+            self.trace_within_limits(ray, kind, level, weight, stack, continued)
+        })
+    }
+
+    /// [`Tracer::trace`] once the limits have been checked.
+    fn trace_within_limits(
+        &mut self,
+        ray: &Ray,
+        kind: RayKind,
+        level: u32,
+        weight: f32,
+        stack: &InteriorStack,
+        continued: bool,
+    ) -> TraceColour {
         let level = if continued { level } else { level + 1 };
         let hit = closest_hit(
             self.prepared,

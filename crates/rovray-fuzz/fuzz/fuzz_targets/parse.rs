@@ -1,0 +1,4 @@
+//! libFuzzer entry point for rovray_fuzz::parse.
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| rovray_fuzz::parse(data));

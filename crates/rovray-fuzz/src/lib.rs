@@ -45,11 +45,11 @@ pub fn fuzz_parse_options() -> ParseOptions {
     }
 }
 
-/// Renders at 4×3 without anti-aliasing: enough to reach every shading path.
+/// Renders at 3×2 without anti-aliasing: enough to reach every shading path.
 fn render_tiny(scene: &rovray_scene::Scene) {
     let opts = RenderOptions {
-        width: 4,
-        height: 3,
+        width: 3,
+        height: 2,
         alpha: false,
         antialias: None,
     };

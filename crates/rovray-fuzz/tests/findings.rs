@@ -27,3 +27,16 @@ fn rays_through_thousands_of_transparent_surfaces_stop_without_overflow() {
     let img = render(src);
     assert_eq!(img.pixels.len(), 12);
 }
+
+#[test]
+fn ray_trees_that_branch_without_losing_weight_stop_at_the_ray_budget() {
+    // Each surface both reflects and transmits everything: the tree's
+    // weights never fall below adc_bailout, and continued rays do not
+    // raise the trace level, so it has about C(108, 8) rays; it used to
+    // run for days.
+    let src = "camera { location -z look_at 0 }\n\
+               global_settings { max_trace_level 8 }\n\
+               #for (I, 0, 99) plane { z, I / 10 pigment { rgbt 1 } finish { reflection 1 } } #end";
+    let img = render(src);
+    assert_eq!(img.pixels.len(), 12);
+}

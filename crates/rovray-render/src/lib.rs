@@ -21,6 +21,8 @@ mod pattern;
 mod pigment;
 mod polysolv;
 mod prepare;
+#[cfg(test)]
+mod properties;
 mod ray;
 mod services;
 mod shapes;

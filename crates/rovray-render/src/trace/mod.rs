@@ -143,11 +143,18 @@ pub struct Tracer<'a> {
     /// Transparent surfaces the shadow rays of the current camera ray may
     /// still pass; when spent, shadow rays count as blocked.
     pub(crate) shadow_budget: u32,
+    /// Rays the current camera ray's tree may still trace.
+    ray_budget: u32,
 }
 
 /// Transparent surfaces all the shadow rays of one camera ray's tree pass
 /// at most: bounds the work degenerate geometry can cause per pixel.
 const SHADOW_SURFACES_PER_CAMERA_RAY: u32 = 200_000;
+
+/// Rays one camera ray's tree traces at most: reflection and continued
+/// rays branch, and degenerate geometry could make the tree astronomical.
+/// Weights (adc_bailout) keep real trees far smaller.
+const RAYS_PER_CAMERA_RAY: u32 = 100_000;
 
 /// Surfaces being shaded inside each other at most (rays continued straight
 /// through surfaces do not raise the trace level); no real scene comes near.
@@ -197,6 +204,7 @@ impl<'a> Tracer<'a> {
             shadow_cache: vec![[None; 2]; scene.lights.len()],
             media_random_index: 0,
             shadow_budget: SHADOW_SURFACES_PER_CAMERA_RAY,
+            ray_budget: RAYS_PER_CAMERA_RAY,
         }
     }
 
@@ -227,6 +235,7 @@ impl<'a> Tracer<'a> {
     pub fn trace_camera_ray(&mut self, ray: &Ray, stack: &InteriorStack) -> TraceColour {
         self.stats.camera += 1;
         self.shadow_budget = SHADOW_SURFACES_PER_CAMERA_RAY;
+        self.ray_budget = RAYS_PER_CAMERA_RAY;
         self.trace(ray, RayKind::Image, 0, 1.0, stack, false)
     }
 
@@ -251,9 +260,11 @@ impl<'a> Tracer<'a> {
             || weight.is_nan()
             || weight < settings.adc_bailout
             || self.depth >= MAX_NESTED_SURFACES
+            || self.ray_budget == 0
         {
             return TraceColour::default();
         }
+        self.ray_budget -= 1;
         stacker::maybe_grow(64 * 1024, 1024 * 1024, || {
             self.trace_within_limits(ray, kind, level, weight, stack, continued)
         })

@@ -230,3 +230,34 @@ fn a_successful_write_leaves_only_the_image() {
     assert_eq!((img.width(), img.height()), (16, 12));
     assert_eq!(std::fs::read_dir(&dir).expect("folder").count(), 2);
 }
+
+/// A folder outside the scene's, the library paths and POV-Ray's.
+fn outside_folder(name: &str) -> PathBuf {
+    let dir = PathBuf::from(format!("/var/tmp/rovray-outside-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).expect("outside folder");
+    dir
+}
+
+#[test]
+fn include_files_outside_the_permitted_folders_are_refused() {
+    let outside = outside_folder("include");
+    std::fs::write(outside.join("x.inc"), "#declare X = 1;").expect("include written");
+    let scene = format!("#include \"{}\"\n", outside.join("x.inc").display());
+    stops("include-outside", &scene, &[], "may not be read here", "1:");
+    let _ = std::fs::remove_dir_all(outside);
+}
+
+#[test]
+fn images_outside_the_permitted_folders_are_refused() {
+    let outside = outside_folder("image");
+    image::RgbImage::new(2, 2)
+        .save(outside.join("x.png"))
+        .expect("image written");
+    let scene = format!(
+        "plane {{ z, 1 pigment {{ image_map {{ png \"{}\" }} }} }}\n{SCENE_END}",
+        outside.join("x.png").display()
+    );
+    stops("image-outside", &scene, &[], "may not be read here", "1:");
+    let _ = std::fs::remove_dir_all(outside);
+}

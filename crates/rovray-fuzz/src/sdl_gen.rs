@@ -302,7 +302,7 @@ impl Gen<'_, '_> {
             return Ok(());
         }
         let d = 2;
-        match self.pick(16)? {
+        match self.pick(17)? {
             0 => {
                 self.w("sphere { ");
                 self.vector(d)?;
@@ -401,6 +401,13 @@ impl Gen<'_, '_> {
                 self.w("text { ttf \"timrom.ttf\" \"Ab\" ");
                 self.float(d)?;
                 self.w(", 0");
+            }
+            15 => {
+                self.w("ovus { abs(");
+                self.float(d)?;
+                self.w("), abs(");
+                self.float(d)?;
+                self.w(")");
             }
             _ => {
                 self.w("sphere_sweep { linear_spline 3, <0,0,0>, 0.5, <1,1,0>, 0.3, <2,0,1>, ");

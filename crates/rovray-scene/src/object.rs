@@ -132,6 +132,16 @@ pub enum Shape {
         /// The 2-D points of all loops, each loop closed by repeating its first point.
         points: Vec<[f64; 2]>,
     },
+    /// `ovus { bottom_radius, top_radius }` with `top < 2 · bottom`
+    /// (transformations are stored).
+    Ovus {
+        /// Radius of the bottom sphere, centred at the origin.
+        bottom: f64,
+        /// Radius of the top sphere, centred at `<0, bottom, 0>`.
+        top: f64,
+        /// Force Sturm sequences for the connection's quartic.
+        sturm: bool,
+    },
     /// `superellipsoid { <e, n> }` (transformations are stored).
     Superellipsoid {
         /// East-west exponent.

@@ -14,6 +14,7 @@ mod heightfield;
 mod isosurface;
 mod julia;
 mod lathe;
+mod ovus;
 mod poly;
 mod prism;
 mod quadric;
@@ -80,6 +81,8 @@ pub enum Primitive {
     Disc(disc::Disc),
     /// Torus in the xz plane.
     Torus(torus::Torus),
+    /// Egg of two spheres and a spindle-torus connection.
+    Ovus(ovus::Ovus),
     /// Quadric in world space.
     Quadric(quadric::Quadric),
     /// Polynomial surface.
@@ -181,6 +184,7 @@ impl Primitive {
                 }),
                 user,
             ),
+            Shape::Ovus { bottom, top, sturm } => (Primitive::Ovus(ovus::Ovus::new(*bottom, *top, *sturm)), user),
             Shape::Quadric { coeffs } => (Primitive::Quadric(quadric::Quadric { c: *coeffs }), None),
             Shape::Poly { order, coeffs, sturm } => (
                 Primitive::Poly(poly::Poly::new(*order as usize, coeffs.clone(), *sturm)),
@@ -242,6 +246,7 @@ impl Primitive {
             Primitive::Cone(c) => c.intersect(ray, transform, out),
             Primitive::Disc(d) => d.intersect(ray, transform, out),
             Primitive::Torus(t) => t.intersect(ray, transform, out),
+            Primitive::Ovus(o) => o.intersect(ray, transform, out),
             Primitive::Quadric(q) => q.intersect(ray, out),
             Primitive::Poly(p) => p.intersect(ray, transform, out),
             Primitive::Triangle(t) => t.intersect(ray, out),
@@ -269,6 +274,7 @@ impl Primitive {
             Primitive::Cone(c) => c.normal(p, kind, transform),
             Primitive::Disc(d) => d.normal,
             Primitive::Torus(t) => t.normal(p, transform),
+            Primitive::Ovus(o) => o.normal(p, kind, transform),
             Primitive::Quadric(q) => q.normal(p),
             Primitive::Poly(pl) => pl.normal(p, transform),
             Primitive::Triangle(t) => t.normal(p),
@@ -306,6 +312,7 @@ impl Primitive {
             Primitive::Cone(c) => c.inside_local(p),
             Primitive::Disc(_) => p.z < 0.0,
             Primitive::Torus(t) => t.inside_local(p),
+            Primitive::Ovus(o) => o.inside_local(p),
             Primitive::Poly(pl) => pl.inside_local(p),
             Primitive::Superellipsoid(s) => s.inside_local(p),
             Primitive::Lathe(l) => l.inside_local(p),
@@ -358,6 +365,7 @@ impl Primitive {
             Primitive::Cone(c) => c.local_bounds(),
             Primitive::Disc(d) => d.local_bounds(),
             Primitive::Torus(t) => t.local_bounds(),
+            Primitive::Ovus(o) => o.local_bounds(),
             Primitive::Triangle(t) => return Some(t.bounds()),
             Primitive::Bicubic(b) => return Some(b.bounds()),
             Primitive::Mesh(m) => m.local_bounds(),

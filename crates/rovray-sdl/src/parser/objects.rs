@@ -83,6 +83,7 @@ impl Parser {
             Cone => self.parse_cone(t),
             Disc => self.parse_disc(t),
             Torus => self.parse_torus(t),
+            Ovus => self.parse_ovus(t),
             Quadric => self.parse_quadric(t),
             Poly => {
                 self.expect_open("poly")?;
@@ -278,6 +279,38 @@ impl Parser {
             sturm: false,
         };
         self.finish_object(Object::new(shape, kw.span), kw, "torus")
+    }
+
+    /// `ovus { bottom, top }`. A top radius of twice the bottom one or more
+    /// leaves only the top sphere, which POV-Ray substitutes with a warning.
+    fn parse_ovus(&mut self, kw: Tok) -> PResult<Object> {
+        self.expect_open("ovus")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "ovus");
+        }
+        let bottom = self.parse_float()?;
+        self.opt_comma()?;
+        let top = self.parse_float()?;
+        if bottom < 0.0 || top < 0.0 {
+            return self.err(kw.span, "Both Ovus radii must be positive");
+        }
+        let shape = if top < 2.0 * bottom {
+            Shape::Ovus {
+                bottom,
+                top,
+                sturm: false,
+            }
+        } else {
+            self.warn(
+                kw.span,
+                "Ovus second radius should be less than twice first radius\nSubstituing a sphere to ovus as it would be identical & simpler",
+            );
+            Shape::Sphere {
+                centre: rovray_scene::glam::DVec3::new(0.0, bottom, 0.0),
+                radius: top,
+            }
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, "ovus")
     }
 
     fn parse_quadric(&mut self, kw: Tok) -> PResult<Object> {
@@ -563,6 +596,7 @@ impl Parser {
                     let on = self.optional_bool()?;
                     match &mut obj.shape {
                         Shape::Torus { sturm, .. }
+                        | Shape::Ovus { sturm, .. }
                         | Shape::Poly { sturm, .. }
                         | Shape::Lathe { sturm, .. }
                         | Shape::Sor { sturm, .. }

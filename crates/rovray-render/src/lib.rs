@@ -21,6 +21,7 @@ mod pattern;
 mod pigment;
 mod polysolv;
 mod prepare;
+pub mod probe;
 #[cfg(test)]
 mod properties;
 mod ray;

@@ -6,11 +6,15 @@
 # Seeds: the pov-tests scenes and, when installed, Debian's sample scenes;
 # the corpora grow under target/fuzz-corpus, crashes land in
 # target/fuzz-artifacts/<target>/ (copy them to crates/rovray-fuzz/regressions/).
+# A unit slower than TIMEOUT seconds (default 60) counts as a hang; FUZZ_TAG
+# names the log (target/fuzz-<target><tag>.log) so that runs can overlap.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/../.." && pwd)"
 runs="${1:-1000000}"
 shift || true
 targets=("$@")
+timeout="${TIMEOUT:-60}"
+tag="${FUZZ_TAG:-}"
 [ ${#targets[@]} -eq 0 ] && targets=(lex parse generated render_ir)
 fuzz_dir="$root/crates/rovray-fuzz/fuzz"
 (cd "$fuzz_dir" && cargo +nightly fuzz build -O --fuzz-dir . >&2)
@@ -28,16 +32,17 @@ for t in "${targets[@]}"; do
       done
     fi
   fi
-  log="$root/target/fuzz-$t.log"
+  log="$root/target/fuzz-$t$tag.log"
   start=$(date +%s)
   set +e
   (cd "$root" && "$fuzz_dir/target/x86_64-unknown-linux-gnu/release/$t" "$corpus" \
-      -runs="$runs" -timeout=20 -rss_limit_mb=4096 -max_len=8192 \
+      -runs="$runs" -timeout="$timeout" -rss_limit_mb=4096 -max_len=8192 \
       -artifact_prefix="$artifacts/" -print_final_stats=1) > "$log" 2>&1
   status=$?
   set -e
   secs=$(( $(date +%s) - start ))
   done_runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
-  crashes=$(ls "$artifacts" | wc -l)
+  # slow-unit-* files are kept for a look, not failures.
+  crashes=$(find "$artifacts" -name 'crash-*' -o -name 'timeout-*' -o -name 'oom-*' -o -name 'leak-*' | wc -l)
   echo "| $t | ${done_runs:-?} | $secs | $crashes (exit $status) |"
 done

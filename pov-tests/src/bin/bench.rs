@@ -10,8 +10,11 @@
 //! generated scenes always run); `--filter` narrows the corpus scenes.
 //!
 //! The set: the Debian sample scenes `docs/conformance.md` lists as exact or
-//! close, and generated scenes of 100, 10 000 and 100 000 spheres (written
-//! to a temporary folder). Both renderers get the same size and `+A`.
+//! close, generated scenes of 100, 10 000 and 100 000 spheres, and a
+//! generated 500 000-triangle mesh2 rendered at 640×480 (written to a
+//! temporary folder). Both renderers get the same size and `+A`. rovray also
+//! renders each scene with one thread (`+WT1`): the ratio of its render
+//! phases, one thread to two, is the scaling column.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -42,6 +45,8 @@ struct Row {
     rovray: Cost,
     povray: Cost,
     rays_per_second: Option<f64>,
+    /// rovray's render phase with two threads and with one.
+    render_phase: Option<(f64, f64)>,
 }
 
 fn usage() -> ! {
@@ -141,6 +146,13 @@ fn rays_per_second(stderr: &str) -> Option<f64> {
     Some(n * 1e6)
 }
 
+/// The render phase's seconds from rovray's statistics line.
+fn render_seconds(stderr: &str) -> Option<f64> {
+    let line = stderr.lines().find(|l| l.contains("rays/s"))?;
+    let after = line.split(", render ").nth(1)?;
+    after.split(" s").next()?.trim().parse().ok()
+}
+
 /// Sample scenes marked exact or close in docs/conformance.md.
 fn corpus_scenes(root: &Path) -> Vec<PathBuf> {
     let text = std::fs::read_to_string(root.join("docs/conformance.md")).unwrap_or_default();
@@ -176,10 +188,45 @@ fn sphere_scene(dir: &Path, n: usize) -> PathBuf {
     p
 }
 
+/// Writes a 500 000-triangle mesh2: a 501 × 501 vertex grid with random
+/// heights, two triangles per cell (about 18 MB of text).
+fn mesh2_scene(dir: &Path) -> PathBuf {
+    const N: usize = 501;
+    let mut seed: u32 = 12345;
+    let mut random = || {
+        seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+        (seed >> 16) as f64 / 65536.0
+    };
+    let mut s = String::from(
+        "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { location <0, 6, -9> look_at <0, 0, 0> }\n\
+         light_source { <10, 30, -20> rgb 1 }\nmesh2 {\n  vertex_vectors { ",
+    );
+    s += &format!("{}", N * N);
+    for j in 0..N {
+        for i in 0..N {
+            let x = i as f64 / (N - 1) as f64 * 10.0 - 5.0;
+            let z = j as f64 / (N - 1) as f64 * 10.0 - 5.0;
+            s += &format!(",\n<{x:.4}, {:.4}, {z:.4}>", random() * 0.3);
+        }
+    }
+    s += &format!("\n  }}\n  face_indices {{ {}", 2 * (N - 1) * (N - 1));
+    for j in 0..N - 1 {
+        for i in 0..N - 1 {
+            let a = j * N + i;
+            s += &format!(",\n<{a}, {}, {}>,\n<{a}, {}, {}>", a + 1, a + N + 1, a + N + 1, a + N);
+        }
+    }
+    s += "\n  }\n  pigment { rgb <0.9, 0.7, 0.4> }\n}\n";
+    let p = dir.join("mesh2_500k.pov");
+    std::fs::write(&p, s).expect("write generated scene");
+    p
+}
+
 fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
     let dir = scene.parent().unwrap_or(Path::new("."));
     let name = scene.file_name().unwrap_or_default().to_string_lossy().to_string();
-    let (w, h) = c.size;
+    // The mesh2 case is measured at the size its target names.
+    let (w, h) = if name.starts_with("mesh2_") { (640, 480) } else { c.size };
     let common = [
         format!("+I{name}"),
         format!("+W{w}"),
@@ -192,6 +239,14 @@ fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
             .arg(format!("+O{}", work.join("rov.png").display()))
             .current_dir(dir),
     );
+    let (_, err1) = measure(
+        Command::new(&c.rovray)
+            .args(&common)
+            .arg("+WT1")
+            .arg(format!("+O{}", work.join("rov1.png").display()))
+            .current_dir(dir),
+    );
+    let render_phase = render_seconds(&err).zip(render_seconds(&err1));
     let (povray, _) = measure(
         Command::new("povray")
             .args(&common)
@@ -209,6 +264,7 @@ fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
         rovray,
         povray,
         rays_per_second: rays_per_second(&err),
+        render_phase,
     }
 }
 
@@ -220,6 +276,11 @@ fn evenly_spaced(scenes: Vec<PathBuf>, limit: usize) -> Vec<PathBuf> {
     }
     let n = scenes.len();
     (0..limit).map(|i| scenes[i * n / limit].clone()).collect()
+}
+
+/// rovray's render phase with one thread over that with two, as text.
+fn scaling(r: &Row) -> String {
+    r.render_phase.map_or("-".into(), |(two, one)| format!("{:.2}", one / two))
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -259,17 +320,18 @@ fn main() {
         for n in [100, 10_000, 100_000] {
             scenes.push(sphere_scene(&work, n));
         }
+        scenes.push(mesh2_scene(&work));
     }
     let mut rows = Vec::new();
     println!(
-        "{:<48} {:>9} {:>9} {:>7} {:>10} {:>10} {:>8}",
-        "scene", "rovray s", "povray s", "ratio", "rov MiB", "pov MiB", "Mrays/s"
+        "{:<48} {:>9} {:>9} {:>7} {:>10} {:>10} {:>8} {:>8}",
+        "scene", "rovray s", "povray s", "ratio", "rov MiB", "pov MiB", "Mrays/s", "1T/2T"
     );
     for s in &scenes {
         let r = run_scene(&c, s, &work);
         let ratio = r.rovray.seconds / r.povray.seconds;
         println!(
-            "{:<48} {:>9.3} {:>9.3} {:>7.3} {:>10.1} {:>10.1} {:>8}{}",
+            "{:<48} {:>9.3} {:>9.3} {:>7.3} {:>10.1} {:>10.1} {:>8} {:>8}{}",
             r.name,
             r.rovray.seconds,
             r.povray.seconds,
@@ -277,6 +339,7 @@ fn main() {
             r.rovray.peak_kib as f64 / 1024.0,
             r.povray.peak_kib as f64 / 1024.0,
             r.rays_per_second.map_or("-".into(), |x| format!("{:.2}", x / 1e6)),
+            scaling(&r),
             if r.rovray.ok && r.povray.ok { "" } else { "  (failed)" }
         );
         rows.push(r);
@@ -289,14 +352,19 @@ fn main() {
     let geomean = (ratios.iter().map(|r| r.ln()).sum::<f64>() / ratios.len().max(1) as f64).exp();
     let slower = ratios.iter().filter(|&&r| r > 1.0).count();
     let med = median(&mut ratios);
+    let mut speedups: Vec<f64> = rows.iter().filter_map(|r| r.render_phase).map(|(two, one)| one / two).collect();
+    let least_speedup = speedups.iter().copied().fold(f64::INFINITY, f64::min);
+    let median_speedup = median(&mut speedups);
     println!(
         "\n{} scenes; ratio rovray/POV-Ray: median {med:.3}, geometric mean {geomean:.3}, slower than POV-Ray: {slower}",
         ratios.len()
     );
+    println!("render phase, 1 thread / 2 threads: median {median_speedup:.2}, least {least_speedup:.2}");
     if let Some(md) = &c.markdown {
         let mut s = format!(
             "Size {}x{}, `+A{}`; {} scenes; ratio rovray/POV-Ray: median **{med:.3}**, geometric mean **{geomean:.3}**, \
-             scenes slower than POV-Ray: **{slower}**.\n\n| scene | rovray s | POV-Ray s | ratio | rovray MiB | POV-Ray MiB | rovray Mrays/s |\n|---|---|---|---|---|---|---|\n",
+             scenes slower than POV-Ray: **{slower}**. rovray's render phase, 1 thread / 2 threads: median \
+             **{median_speedup:.2}**, least **{least_speedup:.2}**.\n\n| scene | rovray s | POV-Ray s | ratio | rovray MiB | POV-Ray MiB | rovray Mrays/s | render 1T/2T |\n|---|---|---|---|---|---|---|---|\n",
             c.size.0,
             c.size.1,
             c.aa,
@@ -304,14 +372,15 @@ fn main() {
         );
         for r in &rows {
             s.push_str(&format!(
-                "| {} | {:.3} | {:.3} | {:.3} | {:.1} | {:.1} | {} |\n",
+                "| {} | {:.3} | {:.3} | {:.3} | {:.1} | {:.1} | {} | {} |\n",
                 r.name,
                 r.rovray.seconds,
                 r.povray.seconds,
                 r.rovray.seconds / r.povray.seconds,
                 r.rovray.peak_kib as f64 / 1024.0,
                 r.povray.peak_kib as f64 / 1024.0,
-                r.rays_per_second.map_or("-".into(), |x| format!("{:.2}", x / 1e6))
+                r.rays_per_second.map_or("-".into(), |x| format!("{:.2}", x / 1e6)),
+                scaling(r)
             ));
         }
         std::fs::write(md, s).expect("write markdown");

@@ -53,6 +53,8 @@ const SHAPES: &[(&str, &str)] = &[
     ("julia_fractal", "julia_fractal { <-0.08, 0.7, 0.2, 0> quaternion sqr max_iteration 8 precision 20 scale 1.2 }"),
     ("text", "text { ttf \"timrom.ttf\" \"Ag\" 0.5, 0 scale 3 translate <-2, -0.8, 0> }"),
     ("height_field", "height_field { function 64, 64 { 0.5 + 0.3*sin(8*x)*cos(6*y) } translate -0.5 scale 3 rotate -60*x }"),
+    ("sphere_sweep_linear", "sphere_sweep { linear_spline 3, <-1.5, -1, 0>, 0.4, <0, 1, 0>, 0.6, <1.5, -1, 0>, 0.3 }"),
+    ("sphere_sweep_cubic", "sphere_sweep { cubic_spline 5, <-2, 0, 0>, 0.4, <-1, -1, 0>, 0.5, <0, 1, 0>, 0.6, <1, -1, 0>, 0.5, <2, 0, 0>, 0.4 }"),
     ("mesh_1k", ""),
 ];
 

@@ -38,7 +38,9 @@ pub use media::Media;
 pub use mesh::{
     dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleFrame,
 };
-pub use object::{BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, TransformOp};
+pub use object::{
+    BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, SweepSpline, TransformOp,
+};
 pub use patch::{BicubicPatch, JuliaAlgebra, JuliaFractal, JuliaFunction};
 pub use pattern::{
     BlackHole, BlendMap, Crackle, DensityGrid, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Slope,

@@ -132,6 +132,17 @@ pub enum Shape {
         /// The 2-D points of all loops, each loop closed by repeating its first point.
         points: Vec<[f64; 2]>,
     },
+    /// `sphere_sweep { … }`: a sphere moved along a spline through its
+    /// modelling spheres (centres and radii, already transformed where
+    /// POV-Ray applies translations, rotations and uniform scales to them).
+    SphereSweep {
+        /// How the modelling spheres are joined.
+        spline: SweepSpline,
+        /// Modelling spheres: centre and radius.
+        spheres: Vec<(DVec3, f64)>,
+        /// `tolerance`: hits nearer than this are ignored.
+        tolerance: f64,
+    },
     /// `ovus { bottom_radius, top_radius }` with `top < 2 · bottom`
     /// (transformations are stored).
     Ovus {
@@ -254,6 +265,18 @@ pub enum SplineKind {
     Cubic,
     /// Bezier segments of four points each.
     Bezier,
+}
+
+/// The spline of a sphere sweep.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SweepSpline {
+    /// `linear_spline`: straight segments between consecutive spheres.
+    Linear,
+    /// `cubic_spline`: Catmull-Rom segments (the first and last spheres
+    /// only shape the ends).
+    CatmullRom,
+    /// `b_spline`: uniform cubic B-spline segments (approximating).
+    BSpline,
 }
 
 /// Yes/no object modifiers.
@@ -453,6 +476,17 @@ impl Object {
                     }
                 }
             }
+            // POV-Ray moves the modelling spheres themselves until a
+            // transformation it cannot apply to them (a non-uniform scale).
+            Shape::SphereSweep { spheres, .. } if !has_transform => match op {
+                TransformOp::Translate(v) => spheres.iter_mut().for_each(|(c, _)| *c += v),
+                TransformOp::Rotate(_) => spheres.iter_mut().for_each(|(c, _)| *c = t.point(*c)),
+                TransformOp::Scale(v) if v.x == v.y && v.x == v.z => spheres.iter_mut().for_each(|(c, r)| {
+                    *c *= v.x;
+                    *r *= v.x;
+                }),
+                _ => self.compose(t),
+            },
             Shape::Quadric { coeffs } => *coeffs = transform_quadric(coeffs, t),
             Shape::BicubicPatch(patch) => {
                 for p in patch.points.iter_mut().flatten() {

@@ -280,7 +280,8 @@ fn evenly_spaced(scenes: Vec<PathBuf>, limit: usize) -> Vec<PathBuf> {
 
 /// rovray's render phase with one thread over that with two, as text.
 fn scaling(r: &Row) -> String {
-    r.render_phase.map_or("-".into(), |(two, one)| format!("{:.2}", one / two))
+    r.render_phase
+        .map_or("-".into(), |(two, one)| format!("{:.2}", one / two))
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -352,7 +353,11 @@ fn main() {
     let geomean = (ratios.iter().map(|r| r.ln()).sum::<f64>() / ratios.len().max(1) as f64).exp();
     let slower = ratios.iter().filter(|&&r| r > 1.0).count();
     let med = median(&mut ratios);
-    let mut speedups: Vec<f64> = rows.iter().filter_map(|r| r.render_phase).map(|(two, one)| one / two).collect();
+    let mut speedups: Vec<f64> = rows
+        .iter()
+        .filter_map(|r| r.render_phase)
+        .map(|(two, one)| one / two)
+        .collect();
     let least_speedup = speedups.iter().copied().fold(f64::INFINITY, f64::min);
     let median_speedup = median(&mut speedups);
     println!(

@@ -19,6 +19,7 @@ mod poly;
 mod prism;
 mod quadric;
 mod sor;
+mod sphere_sweep;
 mod spline;
 mod superellipsoid;
 mod torus;
@@ -83,6 +84,8 @@ pub enum Primitive {
     Torus(torus::Torus),
     /// Egg of two spheres and a spindle-torus connection.
     Ovus(ovus::Ovus),
+    /// A sphere swept along a spline.
+    SphereSweep(sphere_sweep::SphereSweep),
     /// Quadric in world space.
     Quadric(quadric::Quadric),
     /// Polynomial surface.
@@ -184,6 +187,14 @@ impl Primitive {
                 }),
                 user,
             ),
+            Shape::SphereSweep {
+                spline,
+                spheres,
+                tolerance,
+            } => (
+                Primitive::SphereSweep(sphere_sweep::SphereSweep::new(*spline, spheres, *tolerance)),
+                user,
+            ),
             Shape::Ovus { bottom, top, sturm } => (Primitive::Ovus(ovus::Ovus::new(*bottom, *top, *sturm)), user),
             Shape::Quadric { coeffs } => (Primitive::Quadric(quadric::Quadric { c: *coeffs }), None),
             Shape::Poly { order, coeffs, sturm } => (
@@ -247,6 +258,7 @@ impl Primitive {
             Primitive::Disc(d) => d.intersect(ray, transform, out),
             Primitive::Torus(t) => t.intersect(ray, transform, out),
             Primitive::Ovus(o) => o.intersect(ray, transform, out),
+            Primitive::SphereSweep(s) => s.intersect(ray, transform, out),
             Primitive::Quadric(q) => q.intersect(ray, out),
             Primitive::Poly(p) => p.intersect(ray, transform, out),
             Primitive::Triangle(t) => t.intersect(ray, out),
@@ -275,6 +287,7 @@ impl Primitive {
             Primitive::Disc(d) => d.normal,
             Primitive::Torus(t) => t.normal(p, transform),
             Primitive::Ovus(o) => o.normal(p, kind, transform),
+            Primitive::SphereSweep(s) => s.normal(p, kind, param, transform),
             Primitive::Quadric(q) => q.normal(p),
             Primitive::Poly(pl) => pl.normal(p, transform),
             Primitive::Triangle(t) => t.normal(p),
@@ -313,6 +326,7 @@ impl Primitive {
             Primitive::Disc(_) => p.z < 0.0,
             Primitive::Torus(t) => t.inside_local(p),
             Primitive::Ovus(o) => o.inside_local(p),
+            Primitive::SphereSweep(s) => s.inside_local(p),
             Primitive::Poly(pl) => pl.inside_local(p),
             Primitive::Superellipsoid(s) => s.inside_local(p),
             Primitive::Lathe(l) => l.inside_local(p),
@@ -366,6 +380,7 @@ impl Primitive {
             Primitive::Disc(d) => d.local_bounds(),
             Primitive::Torus(t) => t.local_bounds(),
             Primitive::Ovus(o) => o.local_bounds(),
+            Primitive::SphereSweep(s) => s.local_bounds(),
             Primitive::Triangle(t) => return Some(t.bounds()),
             Primitive::Bicubic(b) => return Some(b.bounds()),
             Primitive::Mesh(m) => m.local_bounds(),

@@ -84,6 +84,7 @@ impl Parser {
             Disc => self.parse_disc(t),
             Torus => self.parse_torus(t),
             Ovus => self.parse_ovus(t),
+            SphereSweep => self.parse_sphere_sweep(t),
             Quadric => self.parse_quadric(t),
             Poly => {
                 self.expect_open("poly")?;
@@ -279,6 +280,52 @@ impl Parser {
             sturm: false,
         };
         self.finish_object(Object::new(shape, kw.span), kw, "torus")
+    }
+
+    /// `sphere_sweep { linear_spline | b_spline | cubic_spline N, centre,
+    /// radius, … [tolerance T] }`.
+    fn parse_sphere_sweep(&mut self, kw: Tok) -> PResult<Object> {
+        use rovray_scene::SweepSpline;
+        self.expect_open("sphere_sweep")?;
+        if let Some(o) = self.object_ident_start()? {
+            return self.finish_object(o, kw, "sphere_sweep");
+        }
+        let t = self.next()?;
+        let (spline, least, name) = match t.keyword() {
+            Some(Keyword::LinearSpline) => (SweepSpline::Linear, 2, "linear"),
+            Some(Keyword::CubicSpline) => (SweepSpline::CatmullRom, 4, "cubic"),
+            Some(Keyword::BSpline) => (SweepSpline::BSpline, 4, "b-spline"),
+            _ => return self.expected("'linear_spline', 'b_spline' or 'cubic_spline'", t),
+        };
+        let count_at = self.peek()?.span;
+        let count = self.parse_float()?;
+        if count < least as f64 {
+            let words = if least == 2 { "two" } else { "four" };
+            return self.err(
+                count_at,
+                format!("Attempt to use less than {words} modeling spheres in {name} sphere sweep."),
+            );
+        }
+        let mut spheres = Vec::with_capacity((count as usize).min(1024));
+        for _ in 0..count as usize {
+            self.opt_comma()?;
+            let centre = self.parse_vector()?;
+            self.opt_comma()?;
+            let radius = self.parse_float()?;
+            spheres.push((centre, radius));
+        }
+        let mut tolerance = 1e-6;
+        let t = self.peek()?;
+        if t.is_kw(Keyword::Tolerance) {
+            self.next()?;
+            tolerance = self.parse_float()?;
+        }
+        let shape = Shape::SphereSweep {
+            spline,
+            spheres,
+            tolerance,
+        };
+        self.finish_object(Object::new(shape, kw.span), kw, "sphere_sweep")
     }
 
     /// `ovus { bottom, top }`. A top radius of twice the bottom one or more

@@ -55,6 +55,7 @@ const SHAPES: &[(&str, &str)] = &[
     ("height_field", "height_field { function 64, 64 { 0.5 + 0.3*sin(8*x)*cos(6*y) } translate -0.5 scale 3 rotate -60*x }"),
     ("sphere_sweep_linear", "sphere_sweep { linear_spline 3, <-1.5, -1, 0>, 0.4, <0, 1, 0>, 0.6, <1.5, -1, 0>, 0.3 }"),
     ("sphere_sweep_cubic", "sphere_sweep { cubic_spline 5, <-2, 0, 0>, 0.4, <-1, -1, 0>, 0.5, <0, 1, 0>, 0.6, <1, -1, 0>, 0.5, <2, 0, 0>, 0.4 }"),
+    ("parametric", "parametric { function { 1.5 * cos(u) * (1 + 0.3 * cos(v)) } function { 1.5 * sin(u) * (1 + 0.3 * cos(v)) } function { 0.45 * sin(v) } <0, 0>, <2 * pi, 2 * pi> contained_by { box { -2, 2 } } max_gradient 2 accuracy 0.01 }"),
     ("mesh_1k", ""),
 ];
 

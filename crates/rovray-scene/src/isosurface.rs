@@ -46,3 +46,25 @@ pub struct Isosurface {
     /// `evaluate P0, P1, P2`: adapt max_gradient while rendering.
     pub evaluate: Option<[f64; 3]>,
 }
+
+/// `parametric { function { x(u,v) } function { y(u,v) } function { z(u,v) }
+/// <u1, v1>, <u2, v2> … }`: a surface given by three functions of u and v.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Parametric {
+    /// x, y and z as functions of (u, v) (u and v are the first two
+    /// arguments).
+    pub functions: [Arc<Function>; 3],
+    /// Smallest u and v.
+    pub uv_min: [f64; 2],
+    /// Largest u and v.
+    pub uv_max: [f64; 2],
+    /// The region searched for the surface.
+    pub container: IsoContainer,
+    /// Subdivision stops at (u, v) patches whose ray interval is shorter.
+    pub accuracy: f64,
+    /// Assumed bound of the functions' partial derivatives.
+    pub max_gradient: f64,
+    /// `precompute depth, x, y, z`: interval bounds computed once, to this
+    /// depth, for the functions flagged.
+    pub precompute: Option<(u32, [bool; 3])>,
+}

@@ -32,7 +32,7 @@ pub use colour::{Rgb, Rgbft, GREY_WEIGHTS};
 pub use function::{Expr, Function, FunctionBody, Member, Op1, Op2};
 pub use glyph::{Glyph, GlyphSegment};
 pub use image::{HeightField, ImageData, ImageMap, MapType};
-pub use isosurface::{IsoContainer, Isosurface};
+pub use isosurface::{IsoContainer, Isosurface, Parametric};
 pub use light::{AreaLight, LightKind, LightSource};
 pub use media::Media;
 pub use mesh::{

@@ -132,6 +132,8 @@ pub enum Shape {
         /// The 2-D points of all loops, each loop closed by repeating its first point.
         points: Vec<[f64; 2]>,
     },
+    /// `parametric { … }` (transformations are stored).
+    Parametric(Box<crate::Parametric>),
     /// `sphere_sweep { … }`: a sphere moved along a spline through its
     /// modelling spheres (centres and radii, already transformed where
     /// POV-Ray applies translations, rotations and uniform scales to them).

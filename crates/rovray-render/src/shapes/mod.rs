@@ -15,6 +15,7 @@ mod isosurface;
 mod julia;
 mod lathe;
 mod ovus;
+mod parametric;
 mod poly;
 mod prism;
 mod quadric;
@@ -86,6 +87,8 @@ pub enum Primitive {
     Ovus(ovus::Ovus),
     /// A sphere swept along a spline.
     SphereSweep(sphere_sweep::SphereSweep),
+    /// A surface of three functions of (u, v).
+    Parametric(Box<parametric::ParametricShape>),
     /// Quadric in world space.
     Quadric(quadric::Quadric),
     /// Polynomial surface.
@@ -187,6 +190,10 @@ impl Primitive {
                 }),
                 user,
             ),
+            Shape::Parametric(par) => (
+                Primitive::Parametric(Box::new(parametric::ParametricShape::new(par, patterns.clone()))),
+                user,
+            ),
             Shape::SphereSweep {
                 spline,
                 spheres,
@@ -259,6 +266,7 @@ impl Primitive {
             Primitive::Torus(t) => t.intersect(ray, transform, out),
             Primitive::Ovus(o) => o.intersect(ray, transform, out),
             Primitive::SphereSweep(s) => s.intersect(ray, transform, out),
+            Primitive::Parametric(s) => s.intersect(ray, transform, out),
             Primitive::Quadric(q) => q.intersect(ray, out),
             Primitive::Poly(p) => p.intersect(ray, transform, out),
             Primitive::Triangle(t) => t.intersect(ray, out),
@@ -288,6 +296,7 @@ impl Primitive {
             Primitive::Torus(t) => t.normal(p, transform),
             Primitive::Ovus(o) => o.normal(p, kind, transform),
             Primitive::SphereSweep(s) => s.normal(p, kind, param, transform),
+            Primitive::Parametric(s) => s.normal(kind, param, transform),
             Primitive::Quadric(q) => q.normal(p),
             Primitive::Poly(pl) => pl.normal(p, transform),
             Primitive::Triangle(t) => t.normal(p),
@@ -311,7 +320,9 @@ impl Primitive {
         match self {
             Primitive::Quadric(q) => return q.inside(p),
             Primitive::Mesh(m) => return m.inside(p, transform),
-            Primitive::Triangle(_) | Primitive::Polygon(_) | Primitive::Bicubic(_) => return false,
+            Primitive::Triangle(_) | Primitive::Polygon(_) | Primitive::Bicubic(_) | Primitive::Parametric(_) => {
+                return false
+            }
             _ => {}
         }
         let p = match transform {
@@ -341,7 +352,8 @@ impl Primitive {
             | Primitive::Mesh(_)
             | Primitive::Triangle(_)
             | Primitive::Polygon(_)
-            | Primitive::Bicubic(_) => {
+            | Primitive::Bicubic(_)
+            | Primitive::Parametric(_) => {
                 unreachable!("handled above")
             }
         }
@@ -381,6 +393,7 @@ impl Primitive {
             Primitive::Torus(t) => t.local_bounds(),
             Primitive::Ovus(o) => o.local_bounds(),
             Primitive::SphereSweep(s) => s.local_bounds(),
+            Primitive::Parametric(s) => s.local_bounds(),
             Primitive::Triangle(t) => return Some(t.bounds()),
             Primitive::Bicubic(b) => return Some(b.bounds()),
             Primitive::Mesh(m) => m.local_bounds(),

@@ -51,32 +51,8 @@ impl Parser {
             let t = self.next()?;
             match t.keyword() {
                 Some(Keyword::ContainedBy) => {
-                    self.expect_open("contained_by")?;
-                    let s = self.next()?;
-                    match s.keyword() {
-                        Some(Keyword::Box) => {
-                            self.expect_open("box")?;
-                            let a = self.parse_vector()?;
-                            self.opt_comma()?;
-                            let b = self.parse_vector()?;
-                            self.expect_close("box")?;
-                            iso.container = IsoContainer::Box {
-                                min: a.min(b),
-                                max: a.max(b),
-                            };
-                            self.expect_close("contained_by")?;
-                        }
-                        Some(Keyword::Sphere) => {
-                            self.expect_open("sphere")?;
-                            let centre = self.parse_vector()?;
-                            self.opt_comma()?;
-                            let radius = self.parse_float()?;
-                            self.expect_close("sphere")?;
-                            iso.container = IsoContainer::Sphere { centre, radius };
-                            self.expect_close("contained_by")?;
-                        }
-                        _ if s.is(Punct::RBrace) => {}
-                        _ => return self.no_matching("contained_by", s),
+                    if let Some(c) = self.parse_contained_by()? {
+                        iso.container = c;
                     }
                 }
                 Some(Keyword::Threshold) => iso.threshold = self.parse_float()?,
@@ -123,8 +99,40 @@ impl Parser {
         self.finish_object(obj, kw, "isosurface")
     }
 
+    /// The body of `contained_by { box { … } | sphere { … } }` (keyword
+    /// read); None for an empty block, which keeps the default.
+    pub(super) fn parse_contained_by(&mut self) -> PResult<Option<IsoContainer>> {
+        self.expect_open("contained_by")?;
+        let s = self.next()?;
+        let container = match s.keyword() {
+            Some(Keyword::Box) => {
+                self.expect_open("box")?;
+                let a = self.parse_vector()?;
+                self.opt_comma()?;
+                let b = self.parse_vector()?;
+                self.expect_close("box")?;
+                IsoContainer::Box {
+                    min: a.min(b),
+                    max: a.max(b),
+                }
+            }
+            Some(Keyword::Sphere) => {
+                self.expect_open("sphere")?;
+                let centre = self.parse_vector()?;
+                self.opt_comma()?;
+                let radius = self.parse_float()?;
+                self.expect_close("sphere")?;
+                IsoContainer::Sphere { centre, radius }
+            }
+            _ if s.is(Punct::RBrace) => return Ok(None),
+            _ => return self.no_matching("contained_by", s),
+        };
+        self.expect_close("contained_by")?;
+        Ok(Some(container))
+    }
+
     /// Requires the `}` that ends `block`.
-    fn expect_close(&mut self, block: &str) -> PResult<()> {
+    pub(super) fn expect_close(&mut self, block: &str) -> PResult<()> {
         let t = self.next()?;
         if t.is(Punct::RBrace) {
             Ok(())

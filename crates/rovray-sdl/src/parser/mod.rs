@@ -26,6 +26,7 @@ mod media;
 mod mesh;
 mod mesh_camera;
 mod objects;
+mod parametric;
 mod patch;
 mod pattern;
 mod scene;

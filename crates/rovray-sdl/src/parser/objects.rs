@@ -85,6 +85,7 @@ impl Parser {
             Torus => self.parse_torus(t),
             Ovus => self.parse_ovus(t),
             SphereSweep => self.parse_sphere_sweep(t),
+            Parametric => self.parse_parametric(t),
             Quadric => self.parse_quadric(t),
             Poly => {
                 self.expect_open("poly")?;

@@ -28,8 +28,14 @@ enum SkipTo {
 pub(super) const EPSILON: f64 = 1e-10;
 
 impl Parser {
-    /// Executes the directive `k` whose `#` is `hash`.
+    /// Executes the directive `k` whose `#` is `hash`. Directives nest when
+    /// one reads a token that runs another (`#while (1) #declare A = #end`
+    /// re-enters itself), so each runs under the nesting limit.
     pub(super) fn directive(&mut self, k: Keyword, hash: Tok) -> PResult<()> {
+        self.nested(hash.span, |p| p.run_directive(k, hash))
+    }
+
+    fn run_directive(&mut self, k: Keyword, hash: Tok) -> PResult<()> {
         use Keyword::*;
         match k {
             Declare => self.declare_directive(false),

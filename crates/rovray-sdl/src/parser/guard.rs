@@ -141,6 +141,14 @@ mod tests {
     }
 
     #[test]
+    fn a_declaration_reentered_by_its_own_loop_ends_in_an_error() {
+        // Found by fuzzing: the value's first token is `#end`, which jumps
+        // back into the loop, which declares again, ever deeper.
+        let msg = error_with("#declare I = 0;\n#while (I < 4) #declare T = #end", Limits::default());
+        assert!(msg.contains("--max-nesting"), "{msg}");
+    }
+
+    #[test]
     fn the_nesting_limit_is_settable() {
         let tight = Limits {
             max_nesting: 10,

@@ -16,7 +16,7 @@ usage:
   rovray [POV-Ray options] [scene.pov] [file.ini]
       e.g. rovray +Iscene.pov +Oscene.png +W640 +H480 +A0.3
       Options are POV-Ray's: +I +O +W +H +A[0.n] -A +AM +R +J +UA +F[N|N16|P|E]
-      +L<path> +K +MV, INI files and Key=Value settings (Width=, Library_Path=, ...).
+      +L<path> +K +MV +C, INI files and Key=Value settings (Width=, Library_Path=, ...).
   rovray check FILE...
       Parse and evaluate without rendering. Exit 0: rovray renders everything
       the scene uses; 3: valid, but uses features rovray does not render yet
@@ -36,7 +36,10 @@ rovray's own options (for rendering and for check):
   --max-pixels=N          pixels in the image (100000000)
   --max-trace-level=N     largest max_trace_level a scene may ask for (256)
 
-exit status: 0 success, 1 error, 3 unsupported feature.
+Ctrl-C stops a render and saves the finished blocks beside the image; +C
+continues it (Continue_Trace=on).
+
+exit status: 0 success, 1 error, 3 unsupported feature, 130 interrupted.
 ";
 
 /// Counts allocations, so that `--max-memory` can stop a runaway scene.

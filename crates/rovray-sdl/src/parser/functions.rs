@@ -581,13 +581,19 @@ fn c_atof(s: &str) -> f64 {
 }
 
 /// printf's `%W.Pf`: `W < 0` pads with zeros to `|W|`, `P < 0` means 6.
+/// Widths past 65,536 and precisions past 1024 are cut to those, so that a
+/// stray `str(X, 1e18, 0)` cannot ask for an exabyte.
 pub(super) fn format_float(v: f64, width: i64, precision: i64) -> String {
-    let p = if precision < 0 { 6 } else { precision as usize };
+    let p = if precision < 0 {
+        6
+    } else {
+        (precision as usize).min(1024)
+    };
     let mut s = format!("{v:.p$}");
     if s.len() > 255 {
         s = format!("{v:e}");
     }
-    let w = width.unsigned_abs() as usize;
+    let w = (width.unsigned_abs() as usize).min(1 << 16);
     if s.len() < w {
         if width < 0 {
             let (sign, digits) = if let Some(d) = s.strip_prefix('-') {

@@ -149,6 +149,19 @@ mod tests {
     }
 
     #[test]
+    fn sizes_written_in_the_scene_never_reserve_memory_unchecked() {
+        // Found by fuzzing: `polygon { 5 * 333333333333333 …` reserved room
+        // for 1.6e15 points and aborted.
+        let msg = error_with("polygon { 5 * 333333333333333, <0, 0>, <1, 0> }", Limits::default());
+        assert!(msg.starts_with("Expected"), "{msg}");
+        let s = "#declare S = str(1, 1e18, 1e18);";
+        assert_eq!(error_with(s, Limits::default()), "no error");
+        let grid = "height_field { function 60000, 60000 { x } }";
+        let msg = error_with(grid, Limits::default());
+        assert!(msg.contains("--max-array-elements"), "{msg}");
+    }
+
+    #[test]
     fn the_nesting_limit_is_settable() {
         let tight = Limits {
             max_nesting: 10,

@@ -77,6 +77,15 @@ impl Parser {
                 "height_field function grids must be 2 to 65536 points in each direction.",
             );
         }
+        if (w * h) as usize > self.options.limits.max_array_elements {
+            return self.err(
+                kw.span,
+                format!(
+                    "a height_field function grid of more than {} points (limit --max-array-elements)",
+                    self.options.limits.max_array_elements
+                ),
+            );
+        }
         let f: Function = self.parse_function(kw, true)?;
         let Some(services) = self.options.services.clone() else {
             return Err(self.diag(Diagnostic::unsupported(

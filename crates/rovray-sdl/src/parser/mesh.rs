@@ -538,7 +538,7 @@ impl Parser {
         if n < 3 {
             return self.err(kw.span, "Polygon needs at least three points.");
         }
-        let mut pts = Vec::with_capacity(n as usize + 1);
+        let mut pts = Vec::with_capacity((n as usize).min(1 << 16) + 1);
         for _ in 0..n {
             self.opt_comma()?;
             pts.push(self.parse_vector()?);

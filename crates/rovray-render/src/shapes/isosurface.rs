@@ -330,26 +330,7 @@ impl IsoShape {
 
     /// The ray's interval inside the container, with the box sides there.
     fn container_span(&self, p: DVec3, v: DVec3) -> Option<(f64, u32, f64, u32)> {
-        match self.container {
-            IsoContainer::Box { min, max } => box_slabs(p, v, min, max),
-            IsoContainer::Sphere { centre, radius } => {
-                let len = v.length();
-                let u = v / len;
-                let oc = centre - p;
-                let l2 = oc.length_squared();
-                let tau = oc.dot(u);
-                let r2 = radius * radius;
-                if l2 >= r2 && tau < EPSILON {
-                    return None;
-                }
-                let h = r2 - l2 + tau * tau;
-                if h <= EPSILON {
-                    return None;
-                }
-                let h = h.sqrt();
-                Some(((tau - h) / len, 0, (tau + h) / len, 0))
-            }
-        }
+        container_span(&self.container, p, v)
     }
 
     /// Pushes the isosurface's hits along `ray`.
@@ -500,6 +481,31 @@ impl IsoShape {
         match self.container {
             IsoContainer::Box { min, max } => (min, max),
             IsoContainer::Sphere { centre, radius } => (centre - radius, centre + radius),
+        }
+    }
+}
+
+/// The interval of the ray `p + t·v` inside an isosurface or parametric
+/// container (t in units of `v`), with the box sides there.
+pub(super) fn container_span(container: &IsoContainer, p: DVec3, v: DVec3) -> Option<(f64, u32, f64, u32)> {
+    match *container {
+        IsoContainer::Box { min, max } => box_slabs(p, v, min, max),
+        IsoContainer::Sphere { centre, radius } => {
+            let len = v.length();
+            let u = v / len;
+            let oc = centre - p;
+            let l2 = oc.length_squared();
+            let tau = oc.dot(u);
+            let r2 = radius * radius;
+            if l2 >= r2 && tau < EPSILON {
+                return None;
+            }
+            let h = r2 - l2 + tau * tau;
+            if h <= EPSILON {
+                return None;
+            }
+            let h = h.sqrt();
+            Some(((tau - h) / len, 0, (tau + h) / len, 0))
         }
     }
 }

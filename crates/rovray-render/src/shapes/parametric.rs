@@ -6,7 +6,6 @@
 //! Only that one hit is reported (the surface has no inside), and its
 //! normal comes from finite differences at the patch's corner.
 
-use super::basic::box_slabs;
 use super::{world_normal, PrimHit, EPSILON};
 use crate::pattern::PatternContext;
 use crate::ray::Ray;
@@ -136,26 +135,7 @@ impl ParametricShape {
 
     /// The ray's interval inside the container, in world-ray units.
     fn container_span(&self, p: DVec3, d: DVec3) -> Option<(f64, f64)> {
-        match self.container {
-            IsoContainer::Box { min, max } => box_slabs(p, d, min, max).map(|(a, _, b, _)| (a, b)),
-            IsoContainer::Sphere { centre, radius } => {
-                let len = d.length();
-                let u = d / len;
-                let oc = centre - p;
-                let l2 = oc.length_squared();
-                let tau = oc.dot(u);
-                let r2 = radius * radius;
-                if l2 >= r2 && tau < EPSILON {
-                    return None;
-                }
-                let h = r2 - l2 + tau * tau;
-                if h <= EPSILON {
-                    return None;
-                }
-                let h = h.sqrt();
-                Some(((tau - h) / len, (tau + h) / len))
-            }
-        }
+        super::isosurface::container_span(&self.container, p, d).map(|(a, _, b, _)| (a, b))
     }
 
     /// Bounds of function `k` over the patch of `sector`.

@@ -101,7 +101,10 @@ fn roots_01(coef: &[f64]) -> Vec<f64> {
     const LCM10: [f64; 11] = [2520.0, 252.0, 56.0, 21.0, 12.0, 10.0, 12.0, 21.0, 56.0, 252.0, 2520.0];
     let degree = coef.len() - 1;
     let lcm: &[f64] = if degree == 6 { &LCM6 } else { &LCM10 };
-    let mut d: Vec<f64> = coef.iter().zip(lcm).map(|(c, l)| c * l).collect();
+    let mut d = [0.0; 11];
+    for ((d, c), l) in d.iter_mut().zip(coef).zip(lcm) {
+        *d = c * l;
+    }
     let (mut non_negative, mut non_positive) = (true, true);
     for i in 0..=degree {
         non_negative = non_negative && d[degree - i] >= 0.0;

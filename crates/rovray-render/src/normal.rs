@@ -20,8 +20,18 @@ const PYRAMID: [DVec3; 4] = [
 /// The perturbed unit normal at world point `p` for unit normal `n`.
 pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVec3 {
     let pattern = &normal.pattern;
-    if pattern.kind == PatternKind::Plain {
-        return n;
+    match &pattern.kind {
+        PatternKind::Plain => return n,
+        // The entry perturbs the normal at <u, v, 0>, without warps.
+        PatternKind::UvMapping => {
+            return match &normal.map {
+                Some(NormalMap::Normals(map)) if !map.entries.is_empty() => {
+                    perturb(ctx, &map.entries[0].1, crate::pattern::uv_point(), n).normalize()
+                }
+                _ => n,
+            }
+        }
+        _ => {}
     }
     let mut np = n;
     for w in &pattern.warps {

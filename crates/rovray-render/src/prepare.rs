@@ -271,7 +271,7 @@ impl Builder {
                     uv_transform: o
                         .uv_transform
                         .clone()
-                        .filter(|_| matches!(prim, Primitive::Sphere { .. })),
+                        .filter(|_| uv_mapped && matches!(prim, Primitive::Sphere { .. })),
                     uv_mapped,
                 });
                 let inverse = o.flags.inverse;

@@ -96,6 +96,12 @@ pub enum NormalMap {
 }
 
 impl Normal {
+    /// Whether the normal, or one in its map, is mapped by uv coordinates.
+    pub fn uses_uv_mapping(&self) -> bool {
+        self.pattern.kind == crate::PatternKind::UvMapping
+            || matches!(&self.map, Some(NormalMap::Normals(m)) if m.entries.iter().any(|(_, n)| n.uses_uv_mapping()))
+    }
+
     /// Applies an object or texture transformation to the normal's space.
     pub fn transform(&mut self, t: &Transform) {
         self.pattern.transform(t);
@@ -267,7 +273,10 @@ impl Texture {
                 m.pattern.kind == crate::PatternKind::UvMapping
                     || m.entries.entries.iter().any(|(_, t)| t.uses_uv_mapping())
             }
-            None => self.layers.iter().any(|l| l.pigment.uses_uv_mapping()),
+            None => self
+                .layers
+                .iter()
+                .any(|l| l.pigment.uses_uv_mapping() || l.normal.as_ref().is_some_and(Normal::uses_uv_mapping)),
         }
     }
 

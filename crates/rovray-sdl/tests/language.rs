@@ -372,17 +372,37 @@ fn uv_mapping_and_material_map_errors_use_povray_wording() {
 }
 
 #[test]
-fn uv_mapping_outside_meshes_is_unsupported() {
+fn uv_mapping_works_on_every_object() {
+    // Shapes without their own uv coordinates use the hit's x and y, as in
+    // POV-Ray, so none of these is unsupported.
     let src = "box { 0, 1 pigment { uv_mapping checker } } \
-               mesh { triangle { 0, x, y uv_vectors <0,0>, <1,0>, <0,1> } texture { uv_mapping pigment { checker } } }";
+               plane { y, 0 texture { uv_mapping pigment { checker } } } \
+               cylinder { 0, y, 1 uv_mapping pigment { checker } }";
     let out = parse_text(src, "t.pov", ParseOptions::default());
     let scene = out.result.expect("valid scene");
-    assert_eq!(scene.objects.len(), 1, "the mesh is kept");
-    assert_eq!(out.unsupported.len(), 1);
-    assert_eq!(
-        out.unsupported[0].message,
-        "uv_mapping on objects other than meshes and spheres is not supported yet"
-    );
+    assert_eq!(scene.objects.len(), 3);
+    assert!(out.unsupported.is_empty(), "{:?}", out.unsupported);
+    assert!(scene
+        .objects
+        .iter()
+        .all(|o| o.texture.as_ref().is_some_and(|t| t.uses_uv_mapping())));
+}
+
+#[test]
+fn uv_mapping_in_a_normal_wraps_the_rest_of_the_block() {
+    let src = "sphere { 0, 1 normal { uv_mapping bumps 0.7 scale 0.1 } }";
+    let out = parse_text(src, "t.pov", ParseOptions::default());
+    let scene = out.result.expect("valid scene");
+    let texture = scene.objects[0].texture.as_ref().expect("texture");
+    assert!(texture.uses_uv_mapping());
+    let normal = texture.layers[0].normal.as_ref().expect("normal");
+    assert_eq!(normal.pattern.kind, rovray_scene::PatternKind::UvMapping);
+    let Some(rovray_scene::NormalMap::Normals(map)) = &normal.map else {
+        panic!("the bumps are the uv map's entry");
+    };
+    let bumps = &map.entries[0].1;
+    assert_eq!(bumps.pattern.kind, rovray_scene::PatternKind::Bumps);
+    assert_eq!(bumps.amount, 0.7);
 }
 
 #[test]

@@ -219,28 +219,50 @@ pub fn sphere_uv(p: DVec3, centre: DVec3, transform: Option<&Transform>, uv_tran
     }
     let (x, y, z) = (v.x / len, v.y / len, v.z / len);
     let phi = 0.5 + y.asin() / std::f64::consts::PI;
+    [longitude(x, z), phi]
+}
+
+/// The angle around y from +x towards +z of the point (x, z), as a
+/// fraction of a turn (0 to 1), the way POV-Ray's sphere, lathe, sor and
+/// ovus uv coordinates take it (0 near the axis).
+pub fn longitude(x: f64, z: f64) -> f64 {
     let r2 = x * x + z * z;
-    let theta = if r2 > 1e-10 {
-        let r = r2.sqrt();
-        let t = if z == 0.0 {
-            if x > 0.0 {
-                0.0
-            } else {
-                std::f64::consts::PI
-            }
+    if r2 <= 1e-10 {
+        return 0.0;
+    }
+    let t = if z == 0.0 {
+        if x > 0.0 {
+            0.0
         } else {
-            let a = (x / r).acos();
-            if z < 0.0 {
-                std::f64::consts::TAU - a
-            } else {
-                a
-            }
-        };
-        t / std::f64::consts::TAU
+            std::f64::consts::PI
+        }
     } else {
-        0.0
+        let a = (x / r2.sqrt()).acos();
+        if z < 0.0 {
+            std::f64::consts::TAU - a
+        } else {
+            a
+        }
     };
-    [theta, phi]
+    t / std::f64::consts::TAU
+}
+
+/// A box's uv coordinates at world hit `p` on side `kind`: POV-Ray's cube
+/// unfolding, u in quarters (-x, +z, +x, -z faces around), v in thirds
+/// (-y face below, +y face above), so no face appears mirrored from
+/// outside.
+pub fn box_uv(p: DVec3, min: DVec3, max: DVec3, kind: u32, transform: Option<&Transform>) -> [f64; 2] {
+    let q = transform.map_or(p, |t| t.inverse_point(p));
+    let f = (q - min) / (max - min);
+    let third = 1.0 / 3.0;
+    match kind {
+        0 => [f.z / 4.0, third + f.y / 3.0],
+        1 => [0.75 - f.z / 4.0, third + f.y / 3.0],
+        2 => [0.25 + f.x / 4.0, f.z / 3.0],
+        3 => [0.25 + f.x / 4.0, 1.0 - f.z / 3.0],
+        4 => [1.0 - f.x / 4.0, third + f.y / 3.0],
+        _ => [0.25 + f.x / 4.0, third + f.y / 3.0],
+    }
 }
 
 #[cfg(test)]

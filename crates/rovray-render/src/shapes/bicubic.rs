@@ -6,7 +6,7 @@
 
 use super::PrimHit;
 use crate::ray::Ray;
-use glam::DVec3;
+use glam::{DVec2, DVec3};
 use rovray_scene::BicubicPatch;
 
 /// Degeneracy tolerance of every test.
@@ -24,6 +24,8 @@ struct Tri {
     inv: [DVec3; 3],
     /// Patch normals at the three corners.
     normals: [DVec3; 3],
+    /// Patch parameters (u, v) at the three corners.
+    uv: [(f64, f64); 3],
 }
 
 /// A node of the subdivision tree.
@@ -47,6 +49,8 @@ pub struct Bicubic {
     nodes: Vec<Node>,
     lo: DVec3,
     hi: DVec3,
+    /// `uv_vectors`: the texture coordinates of the corners.
+    st: [DVec2; 4],
 }
 
 /// The point halfway between two points.
@@ -210,7 +214,12 @@ fn triangle(cp: &Points, v: [DVec3; 3], uv: [(f64, f64); 3]) -> Option<Tri> {
     b2 *= 1.0 / dd.sqrt();
     let inv = inverse3(b0, b1, b2)?;
     let normals = uv.map(|(u, w)| patch_normal(cp, u, w));
-    Some(Tri { v0: v[0], inv, normals })
+    Some(Tri {
+        v0: v[0],
+        inv,
+        normals,
+        uv,
+    })
 }
 
 impl Bicubic {
@@ -221,6 +230,7 @@ impl Bicubic {
             nodes: Vec::new(),
             lo: DVec3::splat(f64::MAX),
             hi: DVec3::splat(f64::MIN),
+            st: patch.uv,
         };
         for p in cp.iter().flatten() {
             b.lo = b.lo.min(*p);
@@ -323,6 +333,30 @@ impl Bicubic {
                 }
             }
         }
+    }
+
+    /// The texture coordinates at world point `p` of a hit on triangle
+    /// `kind`: the patch parameters there (interpolated over the triangle)
+    /// mapped bilinearly onto the `uv_vectors` corners, v running along the
+    /// first edge and u across, as POV-Ray maps them.
+    pub fn uv(&self, p: DVec3, kind: u32) -> [f64; 2] {
+        let NodeKind::Leaf(tris) = &self.nodes[kind as usize / 2].kind else {
+            return [0.0, 0.0];
+        };
+        let Some(tri) = &tris[kind as usize % 2] else {
+            return [0.0, 0.0];
+        };
+        let q = p - tri.v0;
+        let (a, b) = (q.dot(tri.inv[0]), q.dot(tri.inv[1]));
+        let r = 1.0 - a - b;
+        let [c0, c1, c2] = tri.uv;
+        let u = r * c0.0 + a * c1.0 + b * c2.0;
+        let v = r * c0.1 + a * c1.1 + b * c2.1;
+        let st = &self.st;
+        let lower = st[0] + (st[1] - st[0]) * v;
+        let upper = st[3] + (st[2] - st[3]) * v;
+        let t = lower + (upper - lower) * u;
+        [t.x, t.y]
     }
 
     /// The smooth normal at world point `p` of a hit on triangle `kind`.

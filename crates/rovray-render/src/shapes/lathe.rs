@@ -186,6 +186,15 @@ impl Lathe {
         }
     }
 
+    /// uv coordinates at world hit `p` on segment `kind` at spline
+    /// parameter `w` (POV-Ray's): u the turn around y, v the spline
+    /// position, segment by segment from 0 to 1.
+    pub fn uv(&self, p: DVec3, kind: u32, w: f64, transform: Option<&Transform>) -> [f64; 2] {
+        let q = transform.map_or(p, |t| t.inverse_point(p));
+        let v = (w + kind as f64) / self.segments.len() as f64;
+        [super::basic::longitude(q.x, q.z), v.min(1.0)]
+    }
+
     /// Inside test at a local point: crossings along the radius.
     pub fn inside_local(&self, q: DVec3) -> bool {
         let r = (q.x * q.x + q.z * q.z).sqrt();

@@ -32,7 +32,7 @@ use glam::DVec3;
 use rovray_scene::{Shape, Transform};
 use std::sync::Arc;
 
-pub use basic::{sphere_uv, transform_box};
+pub use basic::transform_box;
 pub use isosurface::{end_block, set_shadow_rays, start_block, BlockCache, ClipTest, IsoCache};
 
 /// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).
@@ -312,6 +312,33 @@ impl Primitive {
             Primitive::HeightField(h) => h.normal(p, kind, transform),
             Primitive::Bicubic(b) => b.normal(p, kind),
             Primitive::Julia(j) => j.normal(p, transform),
+        }
+    }
+
+    /// The uv coordinates `uv_mapping` reads at world hit `p` on part
+    /// `kind` at parameter `param` (as for the normal), computed as
+    /// POV-Ray 3.7 computes them for this shape; shapes without their own
+    /// (planes, cylinders, triangles …) use the hit's world x and y, as
+    /// POV-Ray's default does. `uv_transform` is the object's composed
+    /// transformation, which sphere coordinates are taken under.
+    pub fn uv(
+        &self,
+        p: DVec3,
+        (kind, param): (u32, f64),
+        transform: Option<&Transform>,
+        uv_transform: Option<&Transform>,
+    ) -> [f64; 2] {
+        match self {
+            Primitive::Sphere { centre, .. } => basic::sphere_uv(p, *centre, transform, uv_transform),
+            Primitive::Box { min, max } => basic::box_uv(p, *min, *max, kind, transform),
+            Primitive::Torus(t) => t.uv(p, transform),
+            Primitive::Ovus(o) => o.uv(p, transform),
+            Primitive::Lathe(l) => l.uv(p, kind, param, transform),
+            Primitive::Sor(s) => s.uv(p, kind, transform),
+            Primitive::Bicubic(b) => b.uv(p, kind),
+            Primitive::Parametric(_) => parametric::ParametricShape::uv(kind, param),
+            Primitive::Mesh(m) => m.uv(kind, p, transform),
+            _ => [p.x, p.y],
         }
     }
 

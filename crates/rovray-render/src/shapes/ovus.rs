@@ -162,6 +162,22 @@ impl Ovus {
         world_normal(n, transform)
     }
 
+    /// uv coordinates at world hit `p` (POV-Ray's): those of a sphere
+    /// centred half the top radius above the origin.
+    pub fn uv(&self, p: DVec3, transform: Option<&Transform>) -> [f64; 2] {
+        let q = transform.map_or(p, |t| t.inverse_point(p));
+        let c = DVec3::new(q.x, q.y - self.top / 2.0, q.z);
+        let len = c.length();
+        if len == 0.0 {
+            return [0.0, 0.0];
+        }
+        let c = c / len;
+        [
+            super::basic::longitude(c.x, c.z),
+            0.5 + c.y.asin() / std::f64::consts::PI,
+        ]
+    }
+
     /// Inside test in local space.
     pub fn inside_local(&self, q: DVec3) -> bool {
         if q.length_squared() < self.bottom * self.bottom {

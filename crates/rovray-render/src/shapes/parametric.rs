@@ -254,6 +254,12 @@ impl ParametricShape {
         }
     }
 
+    /// uv coordinates of a hit: the surface's own (u, v) (v from the kind,
+    /// u the parameter).
+    pub fn uv(kind: u32, u: f64) -> [f64; 2] {
+        [u, f32::from_bits(kind) as f64]
+    }
+
     /// The normal at parameters (u, v) from finite differences.
     pub fn normal(&self, kind: u32, u: f64, transform: Option<&Transform>) -> DVec3 {
         let v = f32::from_bits(kind) as f64;

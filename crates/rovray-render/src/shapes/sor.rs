@@ -220,6 +220,27 @@ impl Sor {
         }
     }
 
+    /// uv coordinates at world hit `p` (POV-Ray's): u the turn around y;
+    /// v the height within the hit segment, each segment taking an equal
+    /// share of 0 to 1; on the base -1 to 0 and on the cap 1 to 2 from the
+    /// rim inwards.
+    pub fn uv(&self, p: DVec3, kind: u32, transform: Option<&Transform>) -> [f64; 2] {
+        let q = transform.map_or(p, |t| t.inverse_point(p));
+        let r = (q.x * q.x + q.z * q.z).sqrt();
+        let v = match kind {
+            BASE => r / self.base_r2.sqrt() - 1.0,
+            CAP => 2.0 - r / self.cap_r2.sqrt(),
+            _ => {
+                let j = (kind - SEGMENT_BASE) as usize;
+                let (h1, h2) = self.bcyl.segment_heights(j);
+                let (lo, hi) = (self.bcyl.height(h1), self.bcyl.height(h2));
+                let share = 1.0 / self.segments.len() as f64;
+                (q.y - lo) / (hi - lo) * share + j as f64 * share
+            }
+        };
+        [super::basic::longitude(q.x, q.z), v]
+    }
+
     /// Inside test at a local point.
     pub fn inside_local(&self, q: DVec3) -> bool {
         let r2 = q.x * q.x + q.z * q.z;

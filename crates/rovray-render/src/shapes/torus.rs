@@ -125,6 +125,18 @@ impl Torus {
         }
     }
 
+    /// uv coordinates at world hit `p` (POV-Ray's): u the turn around y
+    /// (from -x, decreasing towards +z), v the turn around the tube,
+    /// starting on its inner side.
+    pub fn uv(&self, p: DVec3, transform: Option<&Transform>) -> [f64; 2] {
+        use std::f64::consts::{PI, TAU};
+        let q = transform.map_or(p, |t| t.inverse_point(p));
+        let u = 1.0 - (q.z.atan2(q.x) + PI) / TAU;
+        let x = (q.x * q.x + q.z * q.z).sqrt() - self.major;
+        let v = (q.y.atan2(x) + PI) / TAU;
+        [u, v]
+    }
+
     /// Inside test in local space.
     pub fn inside_local(&self, q: DVec3) -> bool {
         let rho = (q.x * q.x + q.z * q.z).sqrt();

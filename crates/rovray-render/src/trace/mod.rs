@@ -367,17 +367,11 @@ impl<'a> Tracer<'a> {
             stack,
         };
         // uv coordinates, for the objects that have uv-mapped textures.
-        let uv = match &leaf.prim {
-            _ if !mat.uv_mapped => None,
-            crate::shapes::Primitive::Mesh(m) => Some(m.uv(hit.kind, p, leaf.transform.as_deref())),
-            crate::shapes::Primitive::Sphere { centre, .. } => Some(crate::shapes::sphere_uv(
-                p,
-                *centre,
-                leaf.transform.as_deref(),
-                mat.uv_transform.as_deref(),
-            )),
-            _ => None,
-        };
+        let uv = mat.uv_mapped.then(|| {
+            let part = (hit.kind, hit.param);
+            leaf.prim
+                .uv(p, part, leaf.transform.as_deref(), mat.uv_transform.as_deref())
+        });
         let outer_uv = crate::pattern::set_surface_uv(uv);
         let mut warps = Vec::new();
         let c = match mesh_triangle_textures(leaf, hit, p, from_inside && mat.interior_texture.is_some()) {

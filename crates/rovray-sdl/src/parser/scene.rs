@@ -154,11 +154,6 @@ impl Parser {
         let (object, lights) = lower_object(o, &default, &mut self.light_groups);
         self.scene.lights.extend(lights);
         if let Some(object) = object {
-            if let Some(span) = uv_mapped_non_mesh(&object) {
-                let d = Diagnostic::unsupported(span, "uv_mapping on objects other than meshes and spheres");
-                self.unsupported.push(*self.diag(d));
-                return Ok(());
-            }
             self.scene.objects.push(object);
         }
         Ok(())
@@ -291,16 +286,5 @@ impl Parser {
             self.skip_balanced()?;
         }
         Ok(())
-    }
-}
-
-/// Where a leaf other than a mesh or sphere has a uv-mapped texture
-/// (rovray computes uv coordinates for those only).
-fn uv_mapped_non_mesh(o: &Object) -> Option<rovray_scene::Span> {
-    let uses = |t: &Option<std::sync::Arc<rovray_scene::Texture>>| t.as_ref().is_some_and(|t| t.uses_uv_mapping());
-    match &o.shape {
-        rovray_scene::Shape::Csg(c) => c.children.iter().find_map(uv_mapped_non_mesh),
-        rovray_scene::Shape::Mesh(_) | rovray_scene::Shape::Sphere { .. } => None,
-        _ => (uses(&o.texture) || uses(&o.interior_texture)).then_some(o.span),
     }
 }

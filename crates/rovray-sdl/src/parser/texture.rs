@@ -309,6 +309,17 @@ impl Parser {
             }
         }
         if let TokenKind::Keyword(k) = t.kind {
+            if k == Keyword::UvMapping {
+                // The rest of the block is the normal perturbed at the
+                // surface's uv coordinates.
+                let sub = self.normal_until(Some(self.default_normal()), end)?;
+                let mut normal = plain_normal();
+                normal.pattern = Pattern::new(PatternKind::UvMapping);
+                normal.map = Some(NormalMap::Normals(BlendMap {
+                    entries: vec![(0.0, sub)],
+                }));
+                return Ok(normal);
+            }
             if k == Keyword::BumpMap {
                 // The amount is the map's own bump_size (0.5 by default)
                 // unless a trailing amount or bump_size follows.

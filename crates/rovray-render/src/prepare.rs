@@ -251,6 +251,10 @@ impl Builder {
                 if self.csg_depth > 0 {
                     prim.set_in_csg();
                 }
+                // A clipped mesh's nearest hit may be clipped away.
+                if let (Primitive::Mesh(m), false) = (&mut prim, o.clip.is_empty()) {
+                    m.all_hits = true;
+                }
                 let texture = o.texture.clone().unwrap_or_default();
                 let mesh_transparent = match shape {
                     Shape::Mesh(m) => m.textures.iter().any(|t| t.may_be_transparent()),

@@ -90,6 +90,15 @@ impl Punct {
 pub enum TokenKind {
     /// A number literal.
     Number(f64),
+    /// A vector literal of two to five plain (optionally signed) numbers,
+    /// `<1, -2.5, 3>`, read in one piece so that big meshes lex and parse
+    /// quickly: `n` components from `Lexed::vectors[at]`.
+    Vector {
+        /// Index of the first component.
+        at: u32,
+        /// Number of components.
+        n: u8,
+    },
     /// A string literal: index into the file's string table.
     Str(u32),
     /// An identifier.
@@ -125,12 +134,25 @@ pub struct LexError {
 }
 
 /// The lexed contents of one file.
+#[derive(Default)]
 pub struct Lexed {
     /// Tokens, ending with `Eof`.
     pub tokens: Vec<Token>,
     /// String literal contents, raw.
     pub strings: Vec<String>,
+    /// Components of the vector literals, one after another.
+    pub vectors: Vec<f64>,
 }
+
+impl Lexed {
+    /// The components of vector literal token `Vector { at, n }`.
+    pub fn vector(&self, at: u32, n: u8) -> &[f64] {
+        &self.vectors[at as usize..at as usize + n as usize]
+    }
+}
+
+/// The white space a folded vector literal may hold.
+const SPACE: [char; 4] = [' ', '\t', '\r', '\n'];
 
 /// Longest string literal or identifier POV-Ray accepts.
 pub const MAX_NAME_LEN: usize = 255;
@@ -298,18 +320,68 @@ impl<'a> Lexer<'a, '_> {
             let at = start + (self.rest.len() - after.len()) as u32;
             return Err(self.error(at, 1, "Unexpected additional '.' in floating-point number"));
         }
-        let mut literal = m.to_string();
-        if let Some((sign, digits)) = exp {
-            if !digits.is_empty() {
-                literal.push('e');
-                literal.push_str(sign);
-                literal.push_str(digits);
+        self.rest = after;
+        self.push(
+            TokenKind::Number(number_value(m, exp, after.len(), self.text, start)),
+            start,
+        );
+        Ok(true)
+    }
+
+    /// Reads `<n, n[, n[, n[, n]]]>` of plain numbers, each with at most one
+    /// sign, with only spaces between, as one `Vector` token; anything else
+    /// (an expression, a comment, more components) is left to the ordinary
+    /// tokens. Not after an operand, where `<` may compare.
+    fn vector(&mut self, start: u32) -> bool {
+        if let Some(prev) = self.out.tokens.last() {
+            if matches!(
+                prev.kind,
+                TokenKind::Number(_)
+                    | TokenKind::Str(_)
+                    | TokenKind::Ident(_)
+                    | TokenKind::Punct(Punct::RParen | Punct::RBracket)
+            ) {
+                return false;
             }
         }
-        let value: f64 = literal.parse().unwrap_or(0.0);
-        self.rest = after;
-        self.push(TokenKind::Number(value), start);
-        Ok(true)
+        let mut rest = &self.rest[1..];
+        let mut comps = [0.0f64; 5];
+        let mut n = 0;
+        loop {
+            rest = rest.trim_start_matches(SPACE);
+            let negative = rest.starts_with('-');
+            if rest.starts_with(['-', '+']) {
+                rest = rest[1..].trim_start_matches(SPACE);
+            }
+            let Ok((after, m)) = mantissa(rest) else {
+                return false;
+            };
+            let (after, exp) = match exponent(after) {
+                Ok((a, (sign, digits))) => (a, Some((sign, digits))),
+                Err(_) => (after, None),
+            };
+            if after.starts_with(|c: char| c == '.' || c.is_ascii_alphanumeric() || c == '_') || n == 5 {
+                return false;
+            }
+            let at = (self.text.len() - rest.len()) as u32;
+            let x = number_value(m, exp, after.len(), self.text, at);
+            comps[n] = if negative { -x } else { x };
+            n += 1;
+            rest = after.trim_start_matches(SPACE);
+            match rest.as_bytes().first() {
+                Some(b',') => rest = &rest[1..],
+                Some(b'>') if n >= 2 => {
+                    rest = &rest[1..];
+                    break;
+                }
+                _ => return false,
+            }
+        }
+        let at = self.out.vectors.len() as u32;
+        self.out.vectors.extend_from_slice(&comps[..n]);
+        self.rest = rest;
+        self.push(TokenKind::Vector { at, n: n as u8 }, start);
+        true
     }
 
     fn run(mut self) -> Result<Lexed, LexError> {
@@ -334,6 +406,8 @@ impl<'a> Lexer<'a, '_> {
                 };
                 self.rest = after;
                 self.push(kind, start);
+            } else if c == '<' && self.vector(start) {
+                continue;
             } else if let Ok((after, p)) = punct(self.rest) {
                 self.rest = after;
                 self.push(TokenKind::Punct(p), start);
@@ -349,6 +423,17 @@ impl<'a> Lexer<'a, '_> {
     }
 }
 
+/// The value of a number literal with mantissa `m` and exponent `exp`
+/// (sign and digits; `e` without digits counts as no exponent) that starts
+/// at byte `start` of `text` and is followed by `rest_len` bytes.
+fn number_value(m: &str, exp: Option<(&str, &str)>, rest_len: usize, text: &str, start: u32) -> f64 {
+    let literal = match exp {
+        Some((_, digits)) if !digits.is_empty() => &text[start as usize..text.len() - rest_len],
+        _ => m,
+    };
+    literal.parse().unwrap_or(0.0)
+}
+
 /// Lexes a whole file.
 pub fn lex(text: &str, interner: &mut Interner) -> Result<Lexed, LexError> {
     Lexer {
@@ -358,6 +443,7 @@ pub fn lex(text: &str, interner: &mut Interner) -> Result<Lexed, LexError> {
         out: Lexed {
             tokens: Vec::new(),
             strings: Vec::new(),
+            vectors: Vec::new(),
         },
     }
     .run()
@@ -370,6 +456,62 @@ mod tests {
     fn kinds(src: &str) -> Vec<TokenKind> {
         let mut i = Interner::default();
         lex(src, &mut i).unwrap().tokens.into_iter().map(|t| t.kind).collect()
+    }
+
+    /// The vectors a source lexes into, or None where a token is not one.
+    fn vectors(src: &str) -> Vec<Option<Vec<f64>>> {
+        let mut i = Interner::default();
+        let l = lex(src, &mut i).unwrap();
+        l.tokens
+            .iter()
+            .filter(|t| t.kind != TokenKind::Eof)
+            .map(|t| match t.kind {
+                TokenKind::Vector { at, n } => Some(l.vector(at, n).to_vec()),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn plain_vector_literals_are_one_token() {
+        assert_eq!(
+            vectors("<1, -2.5, +3e1> ,<0.5,1>"),
+            vec![Some(vec![1.0, -2.5, 30.0]), None, Some(vec![0.5, 1.0])]
+        );
+        assert_eq!(
+            vectors("<1,2,3,4,5>\n<- 7 ,\n 8>"),
+            vec![Some(vec![1.0, 2.0, 3.0, 4.0, 5.0]), Some(vec![-7.0, 8.0])]
+        );
+        let mut i = Interner::default();
+        let l = lex("x <1, 2, 3>", &mut i).unwrap();
+        assert_eq!(l.tokens[1].start, 2, "the token spans the literal");
+        assert_eq!(l.tokens[1].end, 11);
+    }
+
+    #[test]
+    fn other_vector_literals_stay_ordinary_tokens() {
+        for src in [
+            "<1, 2, 3, 4, 5, 6>",
+            "<1, 2 /* c */, 3>",
+            "<1, 2*2, 3>",
+            "<1, --2, 3>",
+            "<1, a, 3>",
+            "<1>",
+            "<1, 2, 3",
+            "<1, 2x, 3>",
+        ] {
+            assert!(
+                !kinds(src).iter().any(|k| matches!(k, TokenKind::Vector { .. })),
+                "{src} folded"
+            );
+        }
+        // After an operand '<' may compare, so nothing is folded there.
+        for src in ["(a <1, 2>", "(1 <1, 2>", "(f(1) <1, 2>"] {
+            assert!(
+                !kinds(src).iter().any(|k| matches!(k, TokenKind::Vector { .. })),
+                "{src} folded"
+            );
+        }
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Source files and the table that owns them, so spans can be turned back
 //! into file names, lines and columns.
 
-use crate::lexer::Token;
+use crate::lexer::{Lexed, Token};
 use rovray_scene::{FileId, Span};
 use std::path::PathBuf;
 use std::rc::Rc;
@@ -18,12 +18,14 @@ pub struct SourceFile {
     pub tokens: Rc<Vec<Token>>,
     /// String literal contents (raw, escapes not decoded), indexed by `TokenKind::Str`.
     pub strings: Rc<Vec<String>>,
+    /// Components of the vector literals, indexed by `TokenKind::Vector`.
+    vectors: Vec<f64>,
     line_starts: Vec<u32>,
 }
 
 impl SourceFile {
-    /// A file from its text and lexed tokens.
-    pub fn new(name: String, path: PathBuf, text: String, tokens: Vec<Token>, strings: Vec<String>) -> Self {
+    /// A file from its text and what lexing it gave.
+    pub fn new(name: String, path: PathBuf, text: String, lexed: Lexed) -> Self {
         let mut line_starts = vec![0u32];
         line_starts.extend(
             text.bytes()
@@ -35,10 +37,16 @@ impl SourceFile {
             name,
             path,
             text,
-            tokens: Rc::new(tokens),
-            strings: Rc::new(strings),
+            tokens: Rc::new(lexed.tokens),
+            strings: Rc::new(lexed.strings),
+            vectors: lexed.vectors,
             line_starts,
         }
+    }
+
+    /// The components of vector literal token `Vector { at, n }`.
+    pub fn vector(&self, at: u32, n: u8) -> &[f64] {
+        &self.vectors[at as usize..at as usize + n as usize]
     }
 
     /// Byte range of a 0-based line, including its line break.

@@ -406,6 +406,7 @@ impl Primitive {
             Primitive::Blob(b) => b.in_csg = true,
             Primitive::HeightField(h) => h.in_csg = true,
             Primitive::Julia(j) => j.in_csg = true,
+            Primitive::Mesh(m) => m.all_hits = true,
             _ => {}
         }
     }

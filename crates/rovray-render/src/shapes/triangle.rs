@@ -152,12 +152,20 @@ impl Triangle {
     }
 }
 
+thread_local! {
+    /// The node stack of mesh tree walks, kept between rays.
+    static TRAVERSAL_STACK: std::cell::RefCell<Vec<(u32, f64)>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 /// A triangle mesh with its bounding tree (in mesh space).
 #[derive(Clone, Debug)]
 pub struct Mesh {
     data: Arc<MeshData>,
     bvh: Arc<Bvh>,
     bounds: Aabb,
+    /// Inside CSG or clipped every hit is needed; alone only the nearest
+    /// (and those as near), so the tree walk stops short of farther ones.
+    pub all_hits: bool,
 }
 
 impl Mesh {
@@ -180,6 +188,7 @@ impl Mesh {
             bvh: Arc::new(Bvh::build(&boxes)),
             data,
             bounds,
+            all_hits: false,
         }
     }
 
@@ -250,20 +259,27 @@ impl Mesh {
         inside_edges(q, sx, r).then_some(t)
     }
 
-    /// Pushes every hit of a world ray (kind = triangle index).
+    /// Pushes the hits of a world ray (kind = triangle index): every hit
+    /// with `all_hits`, else at least every hit as near as the nearest.
     pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
         let (p, d, len) = local_unit_ray(ray, transform);
         let box_ray = BoxRay::new(p, d);
-        let mut stack = Vec::new();
-        self.bvh.traverse(&box_ray, f64::INFINITY, &mut stack, |i, limit| {
-            if let Some(t) = self.triangle_hit(i, p, d) {
+        TRAVERSAL_STACK.with_borrow_mut(|stack| {
+            self.bvh.traverse(&box_ray, f64::INFINITY, stack, |i, limit| {
+                let Some(t) = self.triangle_hit(i, p, d) else {
+                    return limit;
+                };
                 out.push(PrimHit {
                     t: t / len,
                     kind: i,
                     param: 0.0,
                 });
-            }
-            limit
+                if self.all_hits {
+                    limit
+                } else {
+                    limit.min(t)
+                }
+            })
         });
     }
 

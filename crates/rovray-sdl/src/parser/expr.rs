@@ -320,6 +320,7 @@ impl Parser {
                 Ok(n)
             }
             TokenKind::Punct(Punct::Lt) => self.with_directives_enabled(|p| p.parse_vector_literal(t)),
+            TokenKind::Vector { at, n } => Ok(Num::vector(self.sources.get(t.span.file).vector(at, n))),
             TokenKind::Ident(sym) => match self.scopes.lookup(sym).cloned() {
                 Some(Value::Num(n)) => Ok(n),
                 Some(Value::Function(f)) => self.function_call(&f, t),
@@ -403,7 +404,7 @@ impl Parser {
     /// Whether `t` can begin a numeric expression.
     pub(super) fn starts_expression(&self, t: Tok) -> bool {
         match t.kind {
-            TokenKind::Number(_) => true,
+            TokenKind::Number(_) | TokenKind::Vector { .. } => true,
             TokenKind::Punct(Punct::LParen | Punct::Plus | Punct::Minus | Punct::Bang | Punct::Lt) => true,
             TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(_) | Value::Spline(_))),
             TokenKind::Keyword(k) => super::functions::is_numeric_keyword(k),

@@ -291,6 +291,10 @@ impl Parser {
                 let raw = &lexed.strings[i as usize];
                 Item::Str(super::expr::decode_escapes(raw).map_err(|m| self.diag(Diagnostic::error(hash.span, m)))?)
             }
+            TokenKind::Vector { at, n } => {
+                *pos += 1;
+                Item::Num(Num::vector(lexed.vector(at, n)))
+            }
             TokenKind::Punct(Punct::Lt) => {
                 *pos += 1;
                 let mut v = Vec::new();

@@ -149,7 +149,7 @@ impl Parser {
     /// next face (a vector literal or vector identifier).
     fn starts_face_texture(&self, t: Tok) -> bool {
         match t.kind {
-            TokenKind::Punct(Punct::Lt) => false,
+            TokenKind::Punct(Punct::Lt) | TokenKind::Vector { .. } => false,
             TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(n)) if n.n == 1),
             _ => self.starts_expression(t),
         }

@@ -6,7 +6,7 @@ use super::{PResult, Parser};
 use crate::diagnostic::{Diagnostic, Origin};
 use crate::intern::Sym;
 use crate::keywords::Keyword;
-use crate::lexer::{lex, Punct, Token, TokenKind};
+use crate::lexer::{lex, Lexed, Punct, Token, TokenKind};
 use crate::source::SourceFile;
 use crate::value::{MacroDef, Value};
 use rovray_scene::{FileId, Span};
@@ -147,13 +147,9 @@ impl Parser {
     /// Lexes a file and registers it; lexical errors point into it.
     pub(super) fn add_file(&mut self, text: String, path: PathBuf, name: String) -> PResult<FileId> {
         match lex(&text, &mut self.interner) {
-            Ok(lexed) => Ok(self
-                .sources
-                .add(SourceFile::new(name, path, text, lexed.tokens, lexed.strings))),
+            Ok(lexed) => Ok(self.sources.add(SourceFile::new(name, path, text, lexed))),
             Err(e) => {
-                let file = self
-                    .sources
-                    .add(SourceFile::new(name, path, text, Vec::new(), Vec::new()));
+                let file = self.sources.add(SourceFile::new(name, path, text, Lexed::default()));
                 Err(self.diag(Diagnostic::error(
                     Span::new(file, e.offset, e.offset + e.len),
                     e.message,
@@ -685,6 +681,8 @@ impl Parser {
         match t.kind {
             TokenKind::Number(_) => "float function 'float constant'".into(),
             TokenKind::Str(_) => "string literal".into(),
+            // POV-Ray meets the literal's '<' first.
+            TokenKind::Vector { .. } => "<".into(),
             TokenKind::Eof => "End of File".into(),
             TokenKind::Punct(Punct::Comma) => ", ".into(),
             TokenKind::Punct(p) => p.as_str().into(),

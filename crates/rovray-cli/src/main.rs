@@ -6,6 +6,19 @@ mod render_cmd;
 
 use std::process::ExitCode;
 
+/// Makes glibc's malloc hand blocks of 256 KiB and more straight to the
+/// system and back. By default it raises that limit after the first big
+/// block is freed, so the lexer's token list and the tree builders'
+/// scratch lists of a big mesh would stay resident for the whole render.
+fn return_big_blocks_to_the_system() {
+    #[cfg(all(target_os = "linux", target_env = "gnu"))]
+    // SAFETY: mallopt only changes allocator tuning; it is called before
+    // any other thread exists.
+    unsafe {
+        libc::mallopt(libc::M_MMAP_THRESHOLD, 256 * 1024);
+    }
+}
+
 /// Exit status for a valid scene that uses features rovray cannot render yet.
 pub const EXIT_UNSUPPORTED: u8 = 3;
 
@@ -47,6 +60,7 @@ exit status: 0 success, 1 error, 3 unsupported feature, 130 interrupted.
 static ALLOCATOR: rovray_sdl::memory::CountingAllocator = rovray_sdl::memory::CountingAllocator;
 
 fn main() -> ExitCode {
+    return_big_blocks_to_the_system();
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         None | Some("--help") | Some("-h") => {

@@ -75,6 +75,13 @@ fn surface_area(lo: DVec3, hi: DVec3) -> f64 {
     2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)
 }
 
+/// A box's centre, which the splits sort by (recomputed rather than
+/// stored, to keep big builds small).
+#[inline]
+fn centroid(b: Aabb) -> DVec3 {
+    (b.0 + b.1) * 0.5
+}
+
 fn union(a: Aabb, b: Aabb) -> Aabb {
     (a.0.min(b.0), a.1.max(b.1))
 }
@@ -93,8 +100,7 @@ impl Bvh {
         if boxes.is_empty() {
             return Bvh::default();
         }
-        let centroids: Vec<DVec3> = boxes.iter().map(|b| (b.0 + b.1) * 0.5).collect();
-        let tree = build_range(boxes, &centroids, &mut order, 0, 0);
+        let tree = build_range(boxes, &mut order, 0, 0);
         Bvh {
             nodes: tree.nodes,
             order,
@@ -195,7 +201,7 @@ impl Bvh {
 
 /// Builds the subtree over `order[..]` (whose items start at `offset` in
 /// the full order) at `depth`.
-fn build_range(boxes: &[Aabb], centroids: &[DVec3], order: &mut [u32], offset: usize, depth: usize) -> Subtree {
+fn build_range(boxes: &[Aabb], order: &mut [u32], offset: usize, depth: usize) -> Subtree {
     let bounds = order.iter().fold(EMPTY, |acc, &i| union(acc, boxes[i as usize]));
     let leaf = |order: &[u32]| Subtree {
         nodes: vec![BvhNode {
@@ -209,19 +215,19 @@ fn build_range(boxes: &[Aabb], centroids: &[DVec3], order: &mut [u32], offset: u
     if n <= MAX_LEAF || depth + 2 >= MAX_DEPTH {
         return leaf(order);
     }
-    let Some(mid) = split(boxes, centroids, order, bounds) else {
+    let Some(mid) = split(boxes, order, bounds) else {
         return leaf(order);
     };
     let (left, right) = order.split_at_mut(mid);
     let (l, r) = if n >= PARALLEL_BUILD {
         rayon::join(
-            || build_range(boxes, centroids, left, offset, depth + 1),
-            || build_range(boxes, centroids, right, offset + mid, depth + 1),
+            || build_range(boxes, left, offset, depth + 1),
+            || build_range(boxes, right, offset + mid, depth + 1),
         )
     } else {
         (
-            build_range(boxes, centroids, left, offset, depth + 1),
-            build_range(boxes, centroids, right, offset + mid, depth + 1),
+            build_range(boxes, left, offset, depth + 1),
+            build_range(boxes, right, offset + mid, depth + 1),
         )
     };
     let mut nodes = Vec::with_capacity(1 + l.nodes.len() + r.nodes.len());
@@ -249,9 +255,9 @@ fn relocate(nodes: &mut Vec<BvhNode>, sub: Vec<BvhNode>, base: u32) {
 
 /// Partitions `order` by the best binned SAH split; returns the size of
 /// the first part, or None when keeping a leaf is cheaper.
-fn split(boxes: &[Aabb], centroids: &[DVec3], order: &mut [u32], bounds: Aabb) -> Option<usize> {
+fn split(boxes: &[Aabb], order: &mut [u32], bounds: Aabb) -> Option<usize> {
     let (clo, chi) = order.iter().fold(EMPTY, |acc, &i| {
-        let c = centroids[i as usize];
+        let c = centroid(boxes[i as usize]);
         (acc.0.min(c), acc.1.max(c))
     });
     let extent = chi - clo;
@@ -268,7 +274,7 @@ fn split(boxes: &[Aabb], centroids: &[DVec3], order: &mut [u32], bounds: Aabb) -
         return (n > MAX_LEAF * 4).then_some(n / 2);
     }
     let scale = BINS as f64 / extent[axis];
-    let bin_of = |i: u32| (((centroids[i as usize][axis] - clo[axis]) * scale) as usize).min(BINS - 1);
+    let bin_of = |i: u32| (((centroid(boxes[i as usize])[axis] - clo[axis]) * scale) as usize).min(BINS - 1);
     let mut counts = [0usize; BINS];
     let mut bin_boxes = [EMPTY; BINS];
     for &i in order.iter() {

@@ -9,31 +9,51 @@ use glam::{DVec3, Vec3};
 use std::sync::Arc;
 
 /// One triangle of a mesh.
+///
+/// What every triangle needs to be hit (24 bytes, so that big meshes stay
+/// small); what only some need is in [`TriangleCorners`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct MeshTriangle {
     /// Vertex indices (after POV-Ray's orientation swap).
     pub p: [u32; 3],
-    /// Vertex normal indices (smooth triangles).
-    pub n: [u32; 3],
-    /// uv indices.
-    pub uv: [u32; 3],
     /// Index of the face normal in the normal list.
     pub normal: u32,
-    /// Texture indices into [`MeshData::textures`] (−1: none); all three
-    /// are used with `texture_list`.
-    pub textures: [i32; 3],
-    /// The triangle interpolates vertex normals.
-    pub smooth: bool,
-    /// The triangle blends three textures.
-    pub three_textures: bool,
+    /// Plane constant: `normal·p + distance = 0`.
+    pub distance: f32,
     /// Axis dropped for the inside test (0, 1, 2).
     pub dominant_axis: u8,
     /// Axis used for the smooth-normal parameter.
     pub v_axis: u8,
-    /// Plane constant: `normal·p + distance = 0`.
-    pub distance: f32,
-    /// Direction measuring the way from vertex 1 to the opposite edge.
+    /// The triangle interpolates vertex normals.
+    pub smooth: bool,
+    /// The triangle blends three textures.
+    pub three_textures: bool,
+}
+
+/// The per-corner data of a triangle that plain meshes do without.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TriangleCorners {
+    /// Vertex normal indices (smooth triangles).
+    pub n: [u32; 3],
+    /// Direction measuring the way from vertex 1 to the opposite edge
+    /// (smooth triangles).
     pub perp: Vec3,
+    /// uv indices.
+    pub uv: [u32; 3],
+    /// Texture indices into [`MeshData::textures`] (−1: none); all three
+    /// are used with `texture_list`.
+    pub textures: [i32; 3],
+}
+
+impl Default for TriangleCorners {
+    fn default() -> Self {
+        TriangleCorners {
+            n: [0; 3],
+            perp: Vec3::ZERO,
+            uv: [0; 3],
+            textures: [-1; 3],
+        }
+    }
 }
 
 /// The shared data of a mesh.
@@ -49,8 +69,52 @@ pub struct MeshData {
     pub textures: Vec<Arc<Texture>>,
     /// The triangles.
     pub triangles: Vec<MeshTriangle>,
+    /// Per triangle, once any triangle is smooth: vertex normal indices
+    /// and the interpolation direction (filled by [`MeshData::push_triangle`]).
+    pub smooth_corners: Vec<([u32; 3], Vec3)>,
+    /// Per triangle, once any triangle has uv indices other than 0.
+    pub uv_indices: Vec<[u32; 3]>,
+    /// Per triangle, once any triangle has a texture.
+    pub texture_indices: Vec<[i32; 3]>,
     /// Unit direction for inside tests (meshes are solid only with one).
     pub inside_vector: Option<DVec3>,
+}
+
+impl MeshData {
+    /// Adds a triangle; the per-corner lists grow only once a triangle
+    /// needs them (earlier triangles get the defaults there).
+    pub fn push_triangle(&mut self, tri: MeshTriangle, corners: TriangleCorners) {
+        let index = self.triangles.len();
+        let d = TriangleCorners::default();
+        if !self.smooth_corners.is_empty() || corners.n != d.n || corners.perp != d.perp {
+            self.smooth_corners.resize(index, (d.n, d.perp));
+            self.smooth_corners.push((corners.n, corners.perp));
+        }
+        if !self.uv_indices.is_empty() || corners.uv != d.uv {
+            self.uv_indices.resize(index, d.uv);
+            self.uv_indices.push(corners.uv);
+        }
+        if !self.texture_indices.is_empty() || corners.textures != d.textures {
+            self.texture_indices.resize(index, d.textures);
+            self.texture_indices.push(corners.textures);
+        }
+        self.triangles.push(tri);
+    }
+
+    /// Vertex normal indices and interpolation direction of triangle `i`.
+    pub fn smooth_corners(&self, i: usize) -> ([u32; 3], Vec3) {
+        self.smooth_corners.get(i).copied().unwrap_or(([0; 3], Vec3::ZERO))
+    }
+
+    /// uv indices of triangle `i`.
+    pub fn uv_indices(&self, i: usize) -> [u32; 3] {
+        self.uv_indices.get(i).copied().unwrap_or([0; 3])
+    }
+
+    /// Texture indices of triangle `i` (−1: none).
+    pub fn texture_indices(&self, i: usize) -> [i32; 3] {
+        self.texture_indices.get(i).copied().unwrap_or([-1; 3])
+    }
 }
 
 /// Index of the largest absolute component; ties go to the later axis.

@@ -390,6 +390,9 @@ impl<'a> Lexer<'a, '_> {
             let start = self.offset();
             let Some(c) = self.rest.chars().next() else {
                 self.push(TokenKind::Eof, start);
+                // Big files leave up to half their lists unused.
+                self.out.tokens.shrink_to_fit();
+                self.out.vectors.shrink_to_fit();
                 return Ok(self.out);
             };
             if c == '"' {

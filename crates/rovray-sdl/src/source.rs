@@ -84,6 +84,16 @@ impl SourceMap {
         &self.files[id.0 as usize]
     }
 
+    /// Frees what only parsing needs (tokens, literals), keeping the text
+    /// for messages: a big mesh's tokens would otherwise outlive the parse.
+    pub fn drop_tokens(&mut self) {
+        for f in &mut self.files {
+            f.tokens = Rc::new(Vec::new());
+            f.strings = Rc::new(Vec::new());
+            f.vectors = Vec::new();
+        }
+    }
+
     /// All files in the order they were read.
     pub fn files(&self) -> &[SourceFile] {
         &self.files

@@ -227,8 +227,9 @@ impl Mesh {
             weight(v2, v3 - v1, v3 - v2),
             weight(v3, v2 - v1, v2 - v3),
         ];
-        let uv = tri
-            .uv
+        let uv = self
+            .data
+            .uv_indices(kind as usize)
             .map(|k| self.data.uvs.get(k as usize).copied().unwrap_or([0.0, 0.0]));
         [
             w[0] * uv[0][0] + w[1] * uv[1][0] + w[2] * uv[2][0],
@@ -290,8 +291,9 @@ impl Mesh {
         let n = if tri.smooth {
             let local = transform.map_or(i, |t| t.inverse_point(i));
             let p = tri.p.map(|k| f(self.data.vertices[k as usize]));
-            let n = tri.n.map(|k| f(self.data.normals[k as usize]));
-            interpolate(local, p, n, f(tri.perp), tri.v_axis)
+            let (corners, perp) = self.data.smooth_corners(kind as usize);
+            let n = corners.map(|k| f(self.data.normals[k as usize]));
+            interpolate(local, p, n, f(perp), tri.v_axis)
         } else {
             let n = f(self.data.normals[tri.normal as usize]);
             if transform.is_none() {

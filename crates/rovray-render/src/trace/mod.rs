@@ -79,12 +79,13 @@ fn mesh_triangle_textures<'a>(
     }
     let data = m.data();
     let tri = &data.triangles[hit.kind as usize];
+    let textures = data.texture_indices(hit.kind as usize);
     if tri.three_textures {
         let w = m.texture_weights(hit.kind, p, leaf.transform.as_deref());
-        let t = |k: usize| -> &'a Texture { &data.textures[tri.textures[k] as usize] };
+        let t = |k: usize| -> &'a Texture { &data.textures[textures[k] as usize] };
         return Some(MeshTextures::Three([(t(0), w[0]), (t(1), w[1]), (t(2), w[2])]));
     }
-    (tri.textures[0] >= 0).then(|| MeshTextures::One(&data.textures[tri.textures[0] as usize]))
+    (textures[0] >= 0).then(|| MeshTextures::One(&data.textures[textures[0] as usize]))
 }
 
 /// What shading a hit needs besides its texture.

@@ -8,7 +8,7 @@ use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::value::Value;
 use rovray_scene::glam::{DVec3, Vec3};
-use rovray_scene::{mesh_triangle_frame, MeshData, MeshTriangle, Object, Shape, Texture, Transform};
+use rovray_scene::{mesh_triangle_frame, MeshData, MeshTriangle, Object, Shape, Texture, TriangleCorners, Transform};
 use std::collections::HashMap;
 use std::sync::Arc;
 
@@ -97,7 +97,7 @@ fn make_triangle(
     three: bool,
     smooth: bool,
     frame: &rovray_scene::TriangleFrame,
-) -> MeshTriangle {
+) -> (MeshTriangle, TriangleCorners) {
     let (mut p, mut n, mut uv, mut textures) = (p, n, uv, textures);
     if frame.swap {
         p.swap(0, 1);
@@ -109,19 +109,37 @@ fn make_triangle(
             n.swap(0, 1);
         }
     }
-    MeshTriangle {
+    let tri = MeshTriangle {
         p,
-        n,
-        uv,
         normal,
-        textures,
         smooth,
         three_textures: three,
         dominant_axis: frame.dominant_axis,
         v_axis: frame.v_axis,
         distance: frame.distance as f32,
+    };
+    let corners = TriangleCorners {
+        n,
         perp: frame.perp.as_vec3(),
-    }
+        uv,
+        textures,
+    };
+    (tri, corners)
+}
+
+/// Three mesh2 indices (vertex, uv or normal) from a vector: truncated as
+/// POV-Ray truncates them, with negative and huge ones mapped to
+/// `u32::MAX` so that the range checks reject them.
+fn index_triple(v: DVec3) -> [u32; 3] {
+    let index = |x: f64| {
+        let i = x as i64;
+        if (0..u32::MAX as i64).contains(&i) {
+            i as u32
+        } else {
+            u32::MAX
+        }
+    };
+    [index(v.x), index(v.y), index(v.z)]
 }
 
 /// A normal POV-Ray accepts in a mesh: an all-zero one becomes x.
@@ -275,8 +293,8 @@ impl Parser {
                     let p = pts.map(|v| lists.vertex(v));
                     let uv = uvs.map(|v| lists.uv(v));
                     let normal = lists.normal(frame.normal);
-                    let tri = make_triangle(p, [0; 3], uv, normal, tex, three, false, &frame);
-                    lists.data.triangles.push(tri);
+                    let (tri, corners) = make_triangle(p, [0; 3], uv, normal, tex, three, false, &frame);
+                    lists.data.push_triangle(tri, corners);
                 }
                 Some(Keyword::SmoothTriangle) => {
                     self.expect_open("smooth_triangle")?;
@@ -304,8 +322,8 @@ impl Parser {
                     let smooth = l1 > 1e-10 || l2 > 1e-10;
                     let n = if smooth { ns.map(|v| lists.normal(v)) } else { [0; 3] };
                     let normal = lists.normal(frame.normal);
-                    let tri = make_triangle(p, n, uv, normal, tex, three, smooth, &frame);
-                    lists.data.triangles.push(tri);
+                    let (tri, corners) = make_triangle(p, n, uv, normal, tex, three, smooth, &frame);
+                    lists.data.push_triangle(tri, corners);
                 }
                 Some(Keyword::InsideVector) => inside_vector = self.parse_vector()?,
                 _ => {
@@ -382,6 +400,9 @@ impl Parser {
         }
         let ntex = textures.len() as i64;
         self.expect_keyword(FaceIndices)?;
+        // Texture indices are kept only once a face has some.
+        let mut face_textures: Vec<([i32; 3], usize)> = Vec::new();
+        let mut face_count = 0usize;
         let faces = self.mesh2_list("face_indices", |p| {
             let v = p.parse_vector()?;
             let mut tex = [-1i32; 3];
@@ -406,17 +427,19 @@ impl Parser {
                     p.unget(next);
                 }
             }
-            Ok(([v.x as i64, v.y as i64, v.z as i64], tex, count))
+            if count > 0 || !face_textures.is_empty() {
+                face_textures.resize(face_count, ([-1; 3], 0));
+                face_textures.push((tex, count));
+            }
+            face_count += 1;
+            Ok(index_triple(v))
         })?;
         if faces.is_empty() {
             return self.err(kw.span, "No triangles in triangle mesh.");
         }
-        let mut uv_indices: Option<Vec<[i64; 3]>> = None;
-        let mut normal_indices: Option<Vec<[i64; 3]>> = None;
-        let triple = |p: &mut Self| {
-            let v = p.parse_vector()?;
-            Ok([v.x as i64, v.y as i64, v.z as i64])
-        };
+        let mut uv_indices: Option<Vec<[u32; 3]>> = None;
+        let mut normal_indices: Option<Vec<[u32; 3]>> = None;
+        let triple = |p: &mut Self| Ok(index_triple(p.parse_vector()?));
         loop {
             let t = self.next()?;
             match t.keyword() {
@@ -434,27 +457,29 @@ impl Parser {
         if self.accept_kw(InsideVector)?.is_some() {
             inside_vector = self.parse_vector()?;
         }
-        let nv = vertices.len() as i64;
-        let nn = normals.len() as i64;
+        let nv = vertices.len() as u32;
+        let nn = normals.len() as u32;
         if uvs.is_empty() {
             uvs.push([0.0, 0.0]);
         }
-        let nuv = uvs.len() as i64;
-        let uv_indices = match uv_indices {
+        let nuv = uvs.len() as u32;
+        // Without their own lists, uv and normal indices are the vertex
+        // indices (or all 0 for the one default uv).
+        let uv_from_faces = match &uv_indices {
             Some(u) if u.len() != faces.len() => {
                 return self.err(kw.span, "Number of uv indices must equal number of faces.")
             }
-            Some(u) => u,
-            None if nuv == nv => faces.iter().map(|f| f.0).collect(),
-            None if nuv == 1 => vec![[0; 3]; faces.len()],
+            Some(_) => false,
+            None if nuv == nv => true,
+            None if nuv == 1 => false,
             None => return self.err(kw.span, "Missing uv_indicies section in mesh2."),
         };
-        let normal_indices = match normal_indices {
+        let normals_from_faces = match &normal_indices {
             Some(n) if n.len() > faces.len() => return self.err(kw.span, "Too many normal indices in mesh2."),
-            Some(n) => n,
-            None if nn == nv => faces.iter().map(|f| f.0).collect(),
+            Some(_) => false,
+            None if nn == nv => true,
             None if nn > 0 => return self.err(kw.span, "Missing normal_indicies section in mesh2."),
-            None => Vec::new(),
+            None => false,
         };
         let mut data = MeshData {
             vertices: vertices.iter().map(|v| v.as_vec3()).collect(),
@@ -469,59 +494,72 @@ impl Parser {
             textures,
             triangles: Vec::with_capacity(faces.len()),
             inside_vector: solid_direction(inside_vector),
+            ..MeshData::default()
         };
-        for (i, (f, tex, count)) in faces.iter().enumerate() {
-            if f.iter().any(|&x| x < 0 || x >= nv) {
+        for (i, f) in faces.iter().enumerate() {
+            let (tex, count) = face_textures.get(i).copied().unwrap_or(([-1; 3], 0));
+            if f.iter().any(|&x| x >= nv) {
                 return self.err(kw.span, "Mesh face index out of range.");
             }
-            if tex[..*count].iter().any(|&t| t < 0 || t as i64 >= ntex) {
+            if tex[..count].iter().any(|&t| t < 0 || t as i64 >= ntex) {
                 return self.err(kw.span, "Texture index out of range in mesh2.");
             }
-            let uv = uv_indices[i];
-            if uv.iter().any(|&x| x < 0 || x >= nuv) {
+            let uv = match &uv_indices {
+                Some(u) => u[i],
+                None if uv_from_faces => *f,
+                None => [0; 3],
+            };
+            if uv.iter().any(|&x| x >= nuv) {
                 return self.err(kw.span, "Mesh UV index out of range.");
             }
             let pts = f.map(|x| data.vertices[x as usize].as_dvec3());
-            let (smooth, n) = match normal_indices.get(i) {
+            let ni = match &normal_indices {
+                Some(n) => n.get(i).copied(),
+                None if normals_from_faces => Some(*f),
+                None => None,
+            };
+            let (smooth, n) = match ni {
                 Some(ni) => {
-                    if ni.iter().any(|&x| x < 0 || x >= nn) {
+                    if ni.iter().any(|&x| x >= nn) {
                         return self.err(kw.span, "Mesh normal index out of range.");
                     }
                     let ns = ni.map(|x| data.normals[x as usize].as_dvec3());
                     let l1 = (ns[0] - ns[1]).length_squared();
                     let l2 = (ns[0] - ns[2]).length_squared();
-                    (l1 > 1e-10 || l2 > 1e-10, ni.map(|x| x as u32))
+                    (l1 > 1e-10 || l2 > 1e-10, ni)
                 }
                 None => (false, [0; 3]),
             };
             let normal_slot = data.normals.len() as u32;
-            let three = *count == 3;
-            let p = f.map(|x| x as u32);
-            let uv = uv.map(|x| x as u32);
-            let tri = match mesh_triangle_frame(pts[0], pts[1], pts[2]) {
+            let three = count == 3;
+            let p = *f;
+            let (tri, corners) = match mesh_triangle_frame(pts[0], pts[1], pts[2]) {
                 Some(frame) => {
                     data.normals.push(frame.normal.as_vec3());
-                    make_triangle(p, n, uv, normal_slot, *tex, three, smooth, &frame)
+                    make_triangle(p, n, uv, normal_slot, tex, three, smooth, &frame)
                 }
                 // Degenerate faces stay, with a zero normal no ray can hit.
                 None => {
                     data.normals.push(Vec3::ZERO);
-                    MeshTriangle {
+                    let tri = MeshTriangle {
                         p,
-                        n,
-                        uv,
                         normal: normal_slot,
-                        textures: *tex,
                         smooth: false,
                         three_textures: three,
                         dominant_axis: 2,
                         v_axis: 2,
                         distance: 0.0,
+                    };
+                    let corners = TriangleCorners {
+                        n,
                         perp: Vec3::ZERO,
-                    }
+                        uv,
+                        textures: tex,
+                    };
+                    (tri, corners)
                 }
             };
-            data.triangles.push(tri);
+            data.push_triangle(tri, corners);
         }
         let obj = Object::new(Shape::Mesh(Arc::new(data)), kw.span);
         self.finish_object(obj, kw, "mesh2")

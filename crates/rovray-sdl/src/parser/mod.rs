@@ -294,12 +294,15 @@ impl Parser {
                 format!("cannot read {}: {e}", path.display()),
             ))
         })?;
-        let text = String::from_utf8_lossy(&text).into_owned();
+        // Valid UTF-8 (nearly every scene) is taken over without a copy.
+        let text = String::from_utf8(text).unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned());
         let file = self.open_text(text, path, name)?;
         self.run_file(file)
     }
 
-    fn finish(self, result: PResult<Scene>) -> ParseOutcome {
+    fn finish(mut self, result: PResult<Scene>) -> ParseOutcome {
+        self.cursors.clear();
+        self.sources.drop_tokens();
         ParseOutcome {
             result,
             unsupported: self.unsupported,

@@ -85,6 +85,8 @@ pub fn render(args: &[String]) -> ExitCode {
     let t0 = Instant::now();
     let out = rovray_sdl::parse_file(&input, parse_options(&o, &input));
     let parse_time = t0.elapsed();
+    // The memory limit guards the evaluation only.
+    rovray_sdl::memory::stop_counting();
     if let Err(code) = report(&out, o.verbose) {
         return code;
     }

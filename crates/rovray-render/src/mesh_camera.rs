@@ -56,7 +56,11 @@ pub fn face_ray(
             let (mesh, t) = mc.meshes.first()?;
             let u = (x - 0.5) / w;
             let v = 1.0 - (y + 0.5) / h;
-            let (o, d) = mesh.triangles.iter().enumerate().find_map(|(i, tri)| uv_ray(mesh, i, tri, u, v))?;
+            let (o, d) = mesh
+                .triangles
+                .iter()
+                .enumerate()
+                .find_map(|(i, tri)| uv_ray(mesh, i, tri, u, v))?;
             (t, o, d)
         }
     };
@@ -81,7 +85,9 @@ fn centroid_ray(mesh: &MeshData, tri: &MeshTriangle) -> (DVec3, DVec3) {
 
 /// The point of the face whose uv coordinates are `(u, v)`, if inside it.
 fn uv_ray(mesh: &MeshData, index: usize, tri: &MeshTriangle, u: f64, v: f64) -> Option<(DVec3, DVec3)> {
-    let [p1, p2, p3] = mesh.uv_indices(index).map(|i| mesh.uvs.get(i as usize).copied().unwrap_or([0.0, 0.0]));
+    let [p1, p2, p3] = mesh
+        .uv_indices(index)
+        .map(|i| mesh.uvs.get(i as usize).copied().unwrap_or([0.0, 0.0]));
     let scale = (p2[0] - p1[0]) * (p3[1] - p1[1]) - (p3[0] - p1[0]) * (p2[1] - p1[1]);
     let b1 = ((p2[0] - u) * (p3[1] - v) - (p3[0] - u) * (p2[1] - v)) / scale;
     let b2 = ((p3[0] - u) * (p1[1] - v) - (p1[0] - u) * (p3[1] - v)) / scale;

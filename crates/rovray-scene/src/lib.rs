@@ -36,7 +36,8 @@ pub use isosurface::{IsoContainer, Isosurface, Parametric};
 pub use light::{AreaLight, LightKind, LightSource};
 pub use media::Media;
 pub use mesh::{
-    dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleCorners, TriangleFrame,
+    dominant_axis, mesh_triangle_frame, projection_axes, smooth_frame, MeshData, MeshTriangle, TriangleCorners,
+    TriangleFrame,
 };
 pub use object::{
     BlobComponent, BlobKind, Csg, CsgOp, Object, ObjectFlags, Shape, SplineKind, SweepSpline, TransformOp,

@@ -8,7 +8,7 @@ use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::value::Value;
 use rovray_scene::glam::{DVec3, Vec3};
-use rovray_scene::{mesh_triangle_frame, MeshData, MeshTriangle, Object, Shape, Texture, TriangleCorners, Transform};
+use rovray_scene::{mesh_triangle_frame, MeshData, MeshTriangle, Object, Shape, Texture, Transform, TriangleCorners};
 use std::collections::HashMap;
 use std::sync::Arc;
 

@@ -514,19 +514,16 @@ fn crackle(p: DVec3, c: &Crackle, gen: u8) -> f64 {
     } else {
         c.offset.powf(c.metric)
     };
-    let d: Vec<f64> = best
-        .iter()
-        .map(|&m| {
-            let m = m + offset;
-            if c.metric == 2.0 {
-                m.sqrt()
-            } else if c.metric == 1.0 {
-                m
-            } else {
-                m.powf(1.0 / c.metric)
-            }
-        })
-        .collect();
+    let d = best.map(|m| {
+        let m = m + offset;
+        if c.metric == 2.0 {
+            m.sqrt()
+        } else if c.metric == 1.0 {
+            m
+        } else {
+            m.powf(1.0 / c.metric)
+        }
+    });
     (c.form.x * d[0] + c.form.y * d[1] + c.form.z * d[2]).clamp(0.0, 1.0)
 }
 

@@ -12,10 +12,83 @@ const FOUR_M_PI_3: f64 = 4.188_790_204_786_390_8;
 /// Upper end of the Sturm search interval.
 const MAX_DISTANCE: f64 = 1e7;
 
+/// Most roots a solved polynomial has (POV-Ray's highest order is 35).
+const MAX_ROOTS: usize = 36;
+
+/// The real roots of a polynomial, held on the stack so that no ray
+/// allocates for them.
+#[derive(Clone, Copy, Debug)]
+pub struct Roots {
+    len: usize,
+    values: [f64; MAX_ROOTS],
+}
+
+impl Roots {
+    /// No roots.
+    pub const fn new() -> Self {
+        Roots {
+            len: 0,
+            values: [0.0; MAX_ROOTS],
+        }
+    }
+
+    /// These roots.
+    pub fn of(values: &[f64]) -> Self {
+        let mut r = Roots::new();
+        for &v in values {
+            r.push(v);
+        }
+        r
+    }
+
+    /// Adds a root (beyond the most a polynomial can have, none is added).
+    pub fn push(&mut self, v: f64) {
+        if self.len < MAX_ROOTS {
+            self.values[self.len] = v;
+            self.len += 1;
+        }
+    }
+}
+
+impl Default for Roots {
+    fn default() -> Self {
+        Roots::new()
+    }
+}
+
+impl std::ops::Deref for Roots {
+    type Target = [f64];
+    fn deref(&self) -> &[f64] {
+        &self.values[..self.len]
+    }
+}
+
+impl std::ops::DerefMut for Roots {
+    fn deref_mut(&mut self) -> &mut [f64] {
+        &mut self.values[..self.len]
+    }
+}
+
+impl IntoIterator for Roots {
+    type Item = f64;
+    type IntoIter = std::iter::Take<std::array::IntoIter<f64, MAX_ROOTS>>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.values.into_iter().take(self.len)
+    }
+}
+
+impl<'a> IntoIterator for &'a Roots {
+    type Item = &'a f64;
+    type IntoIter = std::slice::Iter<'a, f64>;
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
 /// All real roots of `c[0]·x^n + … + c[n]` as POV-Ray's `Solve_Polynomial`
 /// finds them; `sturm` forces Sturm sequences, `epsilon` enables root
 /// elimination for tiny constant terms.
-pub fn solve_polynomial(n: usize, c0: &[f64], sturm: bool, epsilon: f64) -> Vec<f64> {
+pub fn solve_polynomial(n: usize, c0: &[f64], sturm: bool, epsilon: f64) -> Roots {
     let mut i = 0;
     while i < n && c0[i].abs() < SMALL_ENOUGH {
         i += 1;
@@ -23,12 +96,12 @@ pub fn solve_polynomial(n: usize, c0: &[f64], sturm: bool, epsilon: f64) -> Vec<
     let n = n - i;
     let c = &c0[i..];
     match n {
-        0 => Vec::new(),
+        0 => Roots::new(),
         1 => {
             if c[0] != 0.0 {
-                vec![-c[1] / c[0]]
+                Roots::of(&[-c[1] / c[0]])
             } else {
-                Vec::new()
+                Roots::new()
             }
         }
         2 => solve_quadratic(c),
@@ -62,30 +135,30 @@ pub fn solve_polynomial(n: usize, c0: &[f64], sturm: bool, epsilon: f64) -> Vec<
 }
 
 /// `x[0]t² + x[1]t + x[2]`.
-fn solve_quadratic(x: &[f64]) -> Vec<f64> {
+fn solve_quadratic(x: &[f64]) -> Roots {
     let mut a = x[0];
     let mut b = -x[1];
     let mut c = x[2];
     if a == 0.0 {
-        return if b == 0.0 { Vec::new() } else { vec![c / b] };
+        return if b == 0.0 { Roots::new() } else { Roots::of(&[c / b]) };
     }
     b /= a;
     c /= a;
     a = 1.0;
     let d = b * b - (4.0 * a) * c;
     if d > -SMALL_ENOUGH && d < SMALL_ENOUGH {
-        return vec![(0.5 * b) / a];
+        return Roots::of(&[(0.5 * b) / a]);
     }
     if d < 0.0 {
-        return Vec::new();
+        return Roots::new();
     }
     let s = d.sqrt();
     let t = 2.0 * a;
-    vec![(b + s) / t, (b - s) / t]
+    Roots::of(&[(b + s) / t, (b - s) / t])
 }
 
 /// `x[0]t³ + x[1]t² + x[2]t + x[3]`.
-fn solve_cubic(x: &[f64]) -> Vec<f64> {
+fn solve_cubic(x: &[f64]) -> Roots {
     if x[0] == 0.0 {
         return solve_quadratic(&x[1..]);
     }
@@ -104,23 +177,23 @@ fn solve_cubic(x: &[f64]) -> Vec<f64> {
     if d >= 0.0 {
         let theta = (r / q3.sqrt()).acos() / 3.0;
         let sq = -2.0 * q.sqrt();
-        vec![
+        Roots::of(&[
             sq * theta.cos() - an,
             sq * (theta + TWO_M_PI_3).cos() - an,
             sq * (theta + FOUR_M_PI_3).cos() - an,
-        ]
+        ])
     } else {
         let sq = ((r2 - q3).sqrt() + r.abs()).powf(1.0 / 3.0);
         if r < 0.0 {
-            vec![(sq + q / sq) - an]
+            Roots::of(&[(sq + q / sq) - an])
         } else {
-            vec![-(sq + q / sq) - an]
+            Roots::of(&[-(sq + q / sq) - an])
         }
     }
 }
 
 /// `x[0]t⁴ + … + x[4]` by the resolvent cubic.
-fn solve_quartic(x: &[f64]) -> Vec<f64> {
+fn solve_quartic(x: &[f64]) -> Roots {
     let (c1, c2, c3, c4) = if x[0] != 1.0 {
         (x[1] / x[0], x[2] / x[0], x[3] / x[0], x[4] / x[0])
     } else {
@@ -133,7 +206,7 @@ fn solve_quartic(x: &[f64]) -> Vec<f64> {
     let cubic = [1.0, -0.5 * p, -r, ((0.5 * r) * p) - ((0.125 * q) * q)];
     let roots = solve_cubic(&cubic);
     let Some(&z) = roots.first() else {
-        return Vec::new();
+        return Roots::new();
     };
     let mut d1 = 2.0 * z - p;
     let d2;
@@ -141,13 +214,13 @@ fn solve_quartic(x: &[f64]) -> Vec<f64> {
         if d1 > -SMALL_ENOUGH {
             d1 = 0.0;
         } else {
-            return Vec::new();
+            return Roots::new();
         }
     }
     if d1 < SMALL_ENOUGH {
         let v = z * z - r;
         if v < 0.0 {
-            return Vec::new();
+            return Roots::new();
         }
         d2 = v.sqrt();
     } else {
@@ -156,7 +229,7 @@ fn solve_quartic(x: &[f64]) -> Vec<f64> {
     }
     let q1 = d1 * d1;
     let q2 = -0.25 * c1;
-    let mut out = Vec::with_capacity(4);
+    let mut out = Roots::new();
     let p = q1 - 4.0 * (z - d2);
     if p == 0.0 {
         out.push(-0.5 * d1 - q2);
@@ -352,7 +425,7 @@ fn converged(min: f64, max: f64, mid: f64) -> bool {
     }
 }
 
-fn sbisect(seq: &[Poly], mut min: f64, mut max: f64, mut atmin: i64, mut atmax: i64, out: &mut Vec<f64>) {
+fn sbisect(seq: &[Poly], mut min: f64, mut max: f64, mut atmin: i64, mut atmax: i64, out: &mut Roots) {
     if atmin - atmax == 1 {
         if let Some(r) = regula_falsa(&seq[0], min, max) {
             out.push(r);
@@ -408,7 +481,7 @@ fn sbisect(seq: &[Poly], mut min: f64, mut max: f64, mut atmin: i64, mut atmax: 
 }
 
 /// The Sturm-sequence solver: roots in [0, 1e7], increasing.
-fn polysolve(order: usize, c: &[f64]) -> Vec<f64> {
+fn polysolve(order: usize, c: &[f64]) -> Roots {
     let mut s0 = Poly {
         ord: order,
         coef: vec![0.0; order + 1],
@@ -420,14 +493,14 @@ fn polysolve(order: usize, c: &[f64]) -> Vec<f64> {
     let at_inf = changes(seq.iter().map(|p| p.coef[p.ord]));
     let at_zero = changes(seq.iter().map(|p| p.coef[0]));
     if at_zero - at_inf == 0 {
-        return Vec::new();
+        return Roots::new();
     }
     let atmin = num_changes(&seq, 0.0);
     let atmax = num_changes(&seq, MAX_DISTANCE);
     if atmin - atmax == 0 {
-        return Vec::new();
+        return Roots::new();
     }
-    let mut out = Vec::new();
+    let mut out = Roots::new();
     sbisect(&seq, 0.0, MAX_DISTANCE, atmin, atmax, &mut out);
     out
 }
@@ -436,9 +509,20 @@ fn polysolve(order: usize, c: &[f64]) -> Vec<f64> {
 mod tests {
     use super::*;
 
-    fn sorted(mut v: Vec<f64>) -> Vec<f64> {
+    fn sorted(roots: Roots) -> Vec<f64> {
+        let mut v = roots.to_vec();
         v.sort_by(|a, b| a.partial_cmp(b).unwrap());
         v
+    }
+
+    #[test]
+    fn roots_hold_as_many_as_a_polynomial_has() {
+        let mut r = Roots::new();
+        for i in 0..40 {
+            r.push(i as f64);
+        }
+        assert_eq!(r.len(), MAX_ROOTS, "pushes beyond the capacity are dropped");
+        assert_eq!(Roots::of(&[2.0, 1.0]).into_iter().collect::<Vec<_>>(), vec![2.0, 1.0]);
     }
 
     fn close(a: &[f64], b: &[f64]) -> bool {

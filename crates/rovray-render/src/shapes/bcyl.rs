@@ -58,49 +58,56 @@ impl BCyl {
     }
 
     /// Segments the local ray `(p, d)` may cross, as (entry depth, segment),
-    /// in increasing entry depth.
-    pub fn intersect(&self, p: DVec3, d: DVec3) -> Vec<(f64, usize)> {
+    /// in increasing entry depth, handed to `f` (the list is reused between
+    /// rays).
+    pub fn with_crossings<R>(&self, p: DVec3, d: DVec3, f: impl FnOnce(&[(f64, usize)]) -> R) -> R {
+        SCRATCH.with_borrow_mut(|scratch| {
+            self.crossings(p, d, scratch);
+            f(&scratch.out)
+        })
+    }
+
+    /// Fills `scratch.out` with what [`BCyl::with_crossings`] hands on.
+    fn crossings(&self, p: DVec3, d: DVec3, scratch: &mut Scratch) {
+        let Scratch { planes, cylinders, out } = scratch;
         let a = d.x * d.x + d.z * d.z;
         let b = p.x * d.x + p.z * d.z;
         let c = p.x * p.x + p.z * p.z;
         // Ring radius² where the ray crosses each height plane.
-        let planes: Vec<Option<(f64, f64)>> = self
-            .heights
-            .iter()
-            .map(|&h| {
-                (d.y.abs() > 1e-10).then(|| {
-                    let k = (h - p.y) / d.y;
-                    (k, k * (a * k + 2.0 * b) + c)
-                })
+        planes.clear();
+        planes.extend(self.heights.iter().map(|&h| {
+            (d.y.abs() > 1e-10).then(|| {
+                let k = (h - p.y) / d.y;
+                (k, k * (a * k + 2.0 * b) + c)
             })
-            .collect();
+        }));
         // Depth and height of the two crossings of each cylinder.
-        let cylinders: Vec<Option<[(f64, f64); 2]>> = self
-            .radii2
-            .iter()
-            .map(|&r2| {
-                if r2 <= 1e-10 {
-                    return None;
-                }
-                let disc = b * b - a * (c - r2);
-                if disc <= 0.0 {
-                    return None;
-                }
-                let s = disc.sqrt();
-                let k1 = (-b + s) / a;
-                let k2 = (-b - s) / a;
-                Some([(k1, p.y + k1 * d.y), (k2, p.y + k2 * d.y)])
-            })
-            .collect();
-        let mut out: Vec<(f64, usize)> = Vec::new();
+        cylinders.clear();
+        cylinders.extend(self.radii2.iter().map(|&r2| {
+            if r2 <= 1e-10 {
+                return None;
+            }
+            let disc = b * b - a * (c - r2);
+            if disc <= 0.0 {
+                return None;
+            }
+            let s = disc.sqrt();
+            let k1 = (-b + s) / a;
+            let k2 = (-b - s) / a;
+            Some([(k1, p.y + k1 * d.y), (k2, p.y + k2 * d.y)])
+        }));
+        out.clear();
         for (seg, e) in self.entries.iter().enumerate() {
             let (r1, r2) = (self.radii2[e[0]], self.radii2[e[1]]);
             let (h1, h2) = (self.heights[e[2]], self.heights[e[3]]);
-            let mut dist: Vec<f64> = Vec::with_capacity(6);
+            // At most two planes and two crossings of each cylinder.
+            let mut buf = [0.0f64; 6];
+            let mut n = 0;
             for hi in [e[3], e[2]] {
                 if let Some((k, rr)) = planes[hi] {
                     if rr >= r1 && rr <= r2 {
-                        dist.push(k);
+                        buf[n] = k;
+                        n += 1;
                     }
                 }
             }
@@ -108,11 +115,13 @@ impl BCyl {
                 if let Some(hits) = cylinders[ri] {
                     for (k, h) in hits {
                         if h >= h1 && h <= h2 {
-                            dist.push(k);
+                            buf[n] = k;
+                            n += 1;
                         }
                     }
                 }
             }
+            let dist = &mut buf[..n];
             // Bubble sort, as POV-Ray does (stable for equal values).
             for i in 0..dist.len() {
                 for j in 0..dist.len().saturating_sub(i + 1) {
@@ -150,6 +159,20 @@ impl BCyl {
             let at = out.iter().position(|&(d, _)| d >= entry).unwrap_or(out.len());
             out.insert(at, (entry, seg));
         }
-        out
     }
+}
+
+/// The lists a crossing search fills, kept per thread between rays.
+#[derive(Default)]
+struct Scratch {
+    /// Per height: where the ray crosses its plane and the radius² there.
+    planes: Vec<Option<(f64, f64)>>,
+    /// Per radius: depth and height of the ray's two cylinder crossings.
+    cylinders: Vec<Option<[(f64, f64); 2]>>,
+    /// The segments the ray may cross, by entry depth.
+    out: Vec<(f64, usize)>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
 }

@@ -83,6 +83,25 @@ fn element_ray(t: &Transform, p: DVec3, d: DVec3) -> (DVec3, DVec3, f64) {
     (pp, dd * (1.0 / l), l)
 }
 
+/// Lists a blob's ray test fills, kept per thread between rays.
+#[derive(Default)]
+struct Scratch {
+    /// Elements whose boxes the ray crosses.
+    found: Vec<usize>,
+    /// The element tree's walk.
+    stack: Vec<(u32, f64)>,
+    /// Where the ray enters and leaves each element: (bound, enter?, element).
+    events: Vec<(f64, bool, usize)>,
+    /// The quartic of each entered element.
+    stored: Vec<(usize, [f64; 5])>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+    /// The entries found at a point (normals and inside tests).
+    static ENTRIES_AT: std::cell::RefCell<Vec<usize>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 impl Blob {
     /// POV-Ray's `Make_Blob`: a cylinder brings its two hemispheres.
     pub fn new(components: &[BlobComponent], threshold: f64, sturm: bool) -> Blob {
@@ -118,18 +137,17 @@ impl Blob {
 
     /// The entries the local ray may meet, in ascending order (the order
     /// the events are built in decides ties, so it stays the written one).
-    fn candidates(&self, p: DVec3, d: DVec3) -> Vec<usize> {
+    fn candidates(&self, p: DVec3, d: DVec3, found: &mut Vec<usize>, stack: &mut Vec<(u32, f64)>) {
+        found.clear();
         let Some(tree) = &self.tree else {
-            return (0..self.entries.len()).collect();
+            found.extend(0..self.entries.len());
+            return;
         };
-        let mut found = Vec::new();
-        let mut stack = Vec::new();
-        tree.traverse(&crate::bvh::BoxRay::new(p, d), f64::INFINITY, &mut stack, |i, limit| {
+        tree.traverse(&crate::bvh::BoxRay::new(p, d), f64::INFINITY, stack, |i, limit| {
             found.push(i as usize);
             limit
         });
         found.sort_unstable();
-        found
     }
 
     /// The interval along the local ray where an element has influence.
@@ -277,10 +295,21 @@ impl Blob {
 
     /// Pushes the hits of a world ray.
     pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
+        SCRATCH.with_borrow_mut(|scratch| self.intersect_with(ray, transform, out, scratch));
+    }
+
+    fn intersect_with(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>, scratch: &mut Scratch) {
         let (mut p, mut d, len) = local_unit_ray(ray, transform);
+        let Scratch {
+            found: candidates,
+            stack,
+            events,
+            stored,
+        } = scratch;
+        self.candidates(p, d, candidates, stack);
         // Events: (bound, enter?, element).
-        let mut events: Vec<(f64, bool, usize)> = Vec::new();
-        for i in self.candidates(p, d) {
+        events.clear();
+        for &i in candidates.iter() {
             let Some((tmin, tmax)) = Self::interval(&self.entries[i], p, d) else {
                 continue;
             };
@@ -296,14 +325,14 @@ impl Blob {
             return;
         }
         let start = if events[0].0 < 1e-3 { 0.0 } else { events[0].0 };
-        for ev in &mut events {
+        for ev in events.iter_mut() {
             ev.0 -= start;
         }
         p += d * start;
         let mut m = events.iter().map(|e| e.0).fold(f64::NEG_INFINITY, f64::max);
         if m != 0.0 {
             d *= m;
-            for ev in &mut events {
+            for ev in events.iter_mut() {
                 ev.0 /= m;
             }
         } else {
@@ -311,7 +340,7 @@ impl Blob {
         }
         let mut coeffs = [0.0, 0.0, 0.0, 0.0, -self.threshold];
         // The quartic of each entered element, by element (few per ray).
-        let mut stored: Vec<(usize, [f64; 5])> = Vec::new();
+        stored.clear();
         let mut in_flag = 0i32;
         let mut found = false;
         for i in 0..events.len() {
@@ -427,25 +456,25 @@ impl Blob {
         }
     }
 
-    /// The entries whose box holds local point `x`, in ascending order (the
-    /// others add nothing to the field there).
-    fn entries_at(&self, x: DVec3) -> Vec<usize> {
+    /// Calls `f` with each entry whose box holds local point `x`, in
+    /// ascending order (the others add nothing to the field there).
+    fn for_entries_at(&self, x: DVec3, mut f: impl FnMut(usize)) {
         let Some(tree) = &self.tree else {
-            return (0..self.entries.len()).collect();
+            (0..self.entries.len()).for_each(f);
+            return;
         };
-        let mut found = Vec::new();
-        tree.containing(x, |i| found.push(i as usize));
-        found.sort_unstable();
-        found
+        ENTRIES_AT.with_borrow_mut(|found| {
+            found.clear();
+            tree.containing(x, |i| found.push(i as usize));
+            found.sort_unstable();
+            found.iter().for_each(|&i| f(i));
+        });
     }
 
     /// Inside test at a local point.
     pub fn inside_local(&self, x: DVec3) -> bool {
-        let field: f64 = self
-            .entries_at(x)
-            .into_iter()
-            .map(|i| Self::density(&self.entries[i], x))
-            .sum();
+        let mut field = 0.0;
+        self.for_entries_at(x, |i| field += Self::density(&self.entries[i], x));
         field > self.threshold - 1e-6
     }
 
@@ -453,7 +482,7 @@ impl Blob {
     pub fn normal(&self, p: DVec3, transform: Option<&Transform>) -> DVec3 {
         let x = transform.map_or(p, |t| t.inverse_point(p));
         let mut r = DVec3::ZERO;
-        for i in self.entries_at(x) {
+        self.for_entries_at(x, |i| {
             let e = &self.entries[i];
             let val = |dist: f64| -2.0 * e.c[0] * dist - e.c[1];
             match &e.element {
@@ -494,7 +523,7 @@ impl Blob {
                     }
                 }
             }
-        }
+        });
         let rr = r.dot(r);
         let r = if rr == 0.0 { DVec3::X } else { r * (1.0 / rr.sqrt()) };
         match transform {

@@ -91,79 +91,81 @@ impl Lathe {
         if r0 > self.radius2 {
             return;
         }
-        let intervals = self.bcyl.intersect(p, d);
-        if intervals.is_empty() {
-            return;
-        }
-        let m = d.x * p.x + d.z * p.z;
-        let dy2 = d.y * d.y;
-        let mut best = 2e10;
-        for (entry, j) in intervals {
-            if !self.in_csg && entry > best {
-                break;
+        self.bcyl.with_crossings(p, d, |intervals| {
+            if intervals.is_empty() {
+                return;
             }
-            let e = &self.segments[j];
-            let y0 = e.d[1] - p.y;
-            let dxd = e.d[0];
-            let tail = y0 * (y0 * rr + 2.0 * d.y * m) + dy2 * (p.x * p.x + p.z * p.z - dxd * dxd);
-            let roots = match self.kind {
-                SplineKind::Linear => {
-                    let c0 = e.c[1] * e.c[1] * rr - e.c[0] * e.c[0] * dy2;
-                    let c1 = 2.0 * (e.c[1] * (y0 * rr + d.y * m) - e.c[0] * dxd * dy2);
-                    solve_polynomial(2, &[c0, c1, tail], false, 0.0)
+            let m = d.x * p.x + d.z * p.z;
+            let dy2 = d.y * d.y;
+            let mut best = 2e10;
+            for &(entry, j) in intervals {
+                if !self.in_csg && entry > best {
+                    break;
                 }
-                SplineKind::Quadratic => {
-                    let c0 = e.b[1] * e.b[1] * rr - e.b[0] * e.b[0] * dy2;
-                    let c1 = 2.0 * (e.b[1] * e.c[1] * rr - e.b[0] * e.c[0] * dy2);
-                    let c2 = rr * (2.0 * e.b[1] * y0 + e.c[1] * e.c[1]) + 2.0 * e.b[1] * d.y * m
-                        - (2.0 * e.b[0] * dxd + e.c[0] * e.c[0]) * dy2;
-                    let c3 = 2.0 * (e.c[1] * (y0 * rr + d.y * m) - e.c[0] * dxd * dy2);
-                    solve_polynomial(4, &[c0, c1, c2, c3, tail], self.sturm, 0.0)
-                }
-                SplineKind::Cubic | SplineKind::Bezier => {
-                    let (ax, ay, bx, by, cx, cy) = (e.a[0], e.a[1], e.b[0], e.b[1], e.c[0], e.c[1]);
-                    let dyd = e.d[1];
-                    let c0 = ay * ay * rr - ax * ax * dy2;
-                    let c1 = 2.0 * (ay * by * rr - ax * bx * dy2);
-                    let c2 = (2.0 * ay * cy + by * by) * rr - (2.0 * ax * cx + bx * bx) * dy2;
-                    let c3 = 2.0 * ((ay * dyd + by * cy - ay * p.y) * rr + ay * d.y * m - (ax * dxd + bx * cx) * dy2);
-                    let c4 = (2.0 * by * y0 + cy * cy) * rr + 2.0 * by * d.y * m - (2.0 * bx * dxd + cx * cx) * dy2;
-                    let c5 = 2.0 * (cy * (y0 * rr + d.y * m) - cx * dxd * dy2);
-                    solve_polynomial(6, &[c0, c1, c2, c3, c4, c5, tail], self.sturm, 0.0)
-                }
-            };
-            for &w in roots.iter().rev() {
-                if !(0.0..=1.0).contains(&w) {
-                    continue;
-                }
-                if d.y.abs() > 1e-10 {
-                    let k = e.at(1, w) - p.y;
-                    let depth = k / dylen;
-                    if depth > MIN_DEPTH && depth < MAX_DISTANCE {
-                        out.push(PrimHit {
-                            t: depth,
-                            kind: j as u32,
-                            param: w,
-                        });
-                        best = f64::min(best, k / d.y);
+                let e = &self.segments[j];
+                let y0 = e.d[1] - p.y;
+                let dxd = e.d[0];
+                let tail = y0 * (y0 * rr + 2.0 * d.y * m) + dy2 * (p.x * p.x + p.z * p.z - dxd * dxd);
+                let roots = match self.kind {
+                    SplineKind::Linear => {
+                        let c0 = e.c[1] * e.c[1] * rr - e.c[0] * e.c[0] * dy2;
+                        let c1 = 2.0 * (e.c[1] * (y0 * rr + d.y * m) - e.c[0] * dxd * dy2);
+                        solve_polynomial(2, &[c0, c1, tail], false, 0.0)
                     }
-                } else {
-                    let r = e.at(0, w);
-                    let ks = solve_polynomial(2, &[rr, 2.0 * m, p.x * p.x + p.z * p.z - r * r], false, 0.0);
-                    for &k in ks.iter().rev() {
-                        let depth = k / len;
+                    SplineKind::Quadratic => {
+                        let c0 = e.b[1] * e.b[1] * rr - e.b[0] * e.b[0] * dy2;
+                        let c1 = 2.0 * (e.b[1] * e.c[1] * rr - e.b[0] * e.c[0] * dy2);
+                        let c2 = rr * (2.0 * e.b[1] * y0 + e.c[1] * e.c[1]) + 2.0 * e.b[1] * d.y * m
+                            - (2.0 * e.b[0] * dxd + e.c[0] * e.c[0]) * dy2;
+                        let c3 = 2.0 * (e.c[1] * (y0 * rr + d.y * m) - e.c[0] * dxd * dy2);
+                        solve_polynomial(4, &[c0, c1, c2, c3, tail], self.sturm, 0.0)
+                    }
+                    SplineKind::Cubic | SplineKind::Bezier => {
+                        let (ax, ay, bx, by, cx, cy) = (e.a[0], e.a[1], e.b[0], e.b[1], e.c[0], e.c[1]);
+                        let dyd = e.d[1];
+                        let c0 = ay * ay * rr - ax * ax * dy2;
+                        let c1 = 2.0 * (ay * by * rr - ax * bx * dy2);
+                        let c2 = (2.0 * ay * cy + by * by) * rr - (2.0 * ax * cx + bx * bx) * dy2;
+                        let c3 =
+                            2.0 * ((ay * dyd + by * cy - ay * p.y) * rr + ay * d.y * m - (ax * dxd + bx * cx) * dy2);
+                        let c4 = (2.0 * by * y0 + cy * cy) * rr + 2.0 * by * d.y * m - (2.0 * bx * dxd + cx * cx) * dy2;
+                        let c5 = 2.0 * (cy * (y0 * rr + d.y * m) - cx * dxd * dy2);
+                        solve_polynomial(6, &[c0, c1, c2, c3, c4, c5, tail], self.sturm, 0.0)
+                    }
+                };
+                for &w in roots.iter().rev() {
+                    if !(0.0..=1.0).contains(&w) {
+                        continue;
+                    }
+                    if d.y.abs() > 1e-10 {
+                        let k = e.at(1, w) - p.y;
+                        let depth = k / dylen;
                         if depth > MIN_DEPTH && depth < MAX_DISTANCE {
                             out.push(PrimHit {
                                 t: depth,
                                 kind: j as u32,
                                 param: w,
                             });
-                            best = f64::min(best, k);
+                            best = f64::min(best, k / d.y);
+                        }
+                    } else {
+                        let r = e.at(0, w);
+                        let ks = solve_polynomial(2, &[rr, 2.0 * m, p.x * p.x + p.z * p.z - r * r], false, 0.0);
+                        for &k in ks.iter().rev() {
+                            let depth = k / len;
+                            if depth > MIN_DEPTH && depth < MAX_DISTANCE {
+                                out.push(PrimHit {
+                                    t: depth,
+                                    kind: j as u32,
+                                    param: w,
+                                });
+                                best = f64::min(best, k);
+                            }
                         }
                     }
                 }
             }
-        }
+        });
     }
 
     /// Outward normal at world point `p` on segment `kind` at parameter `w`.

@@ -3,7 +3,7 @@
 //! univariate polynomial solved; order 2 uses its own quadratic.
 
 use super::{local_unit_ray, PrimHit};
-use crate::polysolv::solve_polynomial;
+use crate::polysolv::{solve_polynomial, Roots};
 use crate::ray::Ray;
 use glam::DVec3;
 use rovray_scene::Transform;
@@ -87,7 +87,7 @@ impl Poly {
         }
     }
 
-    fn quadratic(&self, p: DVec3, d: DVec3) -> Vec<f64> {
+    fn quadratic(&self, p: DVec3, d: DVec3) -> Roots {
         let a = &self.coeffs;
         let (x, y, z) = (p.x, p.y, p.z);
         let (xx, yy, zz) = (d.x, d.y, d.z);
@@ -114,19 +114,19 @@ impl Poly {
             + a[9];
         if ac.abs() < COEFF_LIMIT {
             if bc.abs() < COEFF_LIMIT {
-                return Vec::new();
+                return Roots::new();
             }
-            return vec![-cc / bc];
+            return Roots::of(&[-cc / bc]);
         }
         let disc = bc * bc - (4.0 * ac) * cc;
         if disc < 0.0 {
-            return Vec::new();
+            return Roots::new();
         }
         let s = disc.sqrt();
-        vec![(-bc + s) / (2.0 * ac), (-bc - s) / (2.0 * ac)]
+        Roots::of(&[(-bc + s) / (2.0 * ac), (-bc - s) / (2.0 * ac)])
     }
 
-    fn general(&self, p: DVec3, d: DVec3) -> Vec<f64> {
+    fn general(&self, p: DVec3, d: DVec3) -> Roots {
         let n = self.order;
         let (px, py, pz) = (powers(p.x, n), powers(p.y, n), powers(p.z, n));
         let (dx, dy, dz) = (powers(d.x, n), powers(d.y, n), powers(d.z, n));
@@ -168,11 +168,11 @@ impl Poly {
             }
         }
         let Some(s) = eqn[..=n].iter().position(|&e| e != 0.0) else {
-            return Vec::new();
+            return Roots::new();
         };
         let deg = n - s;
         if deg <= 1 {
-            return Vec::new();
+            return Roots::new();
         }
         solve_polynomial(deg, &eqn[s..=n], self.sturm, ROOT_TOLERANCE)
     }

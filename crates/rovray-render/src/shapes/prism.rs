@@ -4,7 +4,7 @@
 
 use super::spline::{segment, BezierForm, Segment};
 use super::{local_unit_ray, normalize, PrimHit, MAX_DISTANCE};
-use crate::polysolv::solve_polynomial;
+use crate::polysolv::{solve_polynomial, Roots};
 use crate::ray::Ray;
 use glam::DVec3;
 use rovray_scene::{SplineKind, Transform};
@@ -277,9 +277,9 @@ impl Prism {
                     SplineKind::Linear => {
                         let a = s.c[0] * d.z - s.c[1] * d.x;
                         if a.abs() > 1e-10 {
-                            vec![-tail / a]
+                            Roots::of(&[-tail / a])
                         } else {
-                            Vec::new()
+                            Roots::new()
                         }
                     }
                     SplineKind::Quadratic => solve_polynomial(
@@ -311,9 +311,9 @@ impl Prism {
                     SplineKind::Linear => {
                         let a = s.c[0] * k1 + s.c[1] * k2;
                         if a.abs() > 1e-10 {
-                            vec![-tail / a]
+                            Roots::of(&[-tail / a])
                         } else {
-                            Vec::new()
+                            Roots::new()
                         }
                     }
                     SplineKind::Quadratic => solve_polynomial(

@@ -182,25 +182,26 @@ impl Sor {
                 }
             }
         }
-        let intervals = self.bcyl.intersect(p, d);
-        for (entry, j) in intervals {
-            if !self.in_csg && entry > best {
-                break;
-            }
-            let e = &self.segments[j];
-            let x0 = e.a * d.y * d.y * d.y;
-            let x1 = d.y * d.y * (3.0 * e.a * p.y + e.b) - a;
-            let x2 = d.y * (p.y * (3.0 * e.a * p.y + 2.0 * e.b) + e.c) - 2.0 * (p.x * d.x + p.z * d.z);
-            let x3 = p.y * (p.y * (e.a * p.y + e.b) + e.c) + e.d - p.x * p.x - p.z * p.z;
-            let roots = solve_polynomial(3, &[x0, x1, x2, x3], self.sturm, 0.0);
-            let (h1, h2) = self.bcyl.segment_heights(j);
-            for &k in roots.iter().rev() {
-                let h = p.y + k * d.y;
-                if h >= self.bcyl.height(h1) && h <= self.bcyl.height(h2) {
-                    push(k, SEGMENT_BASE + j as u32, &mut best, out);
+        self.bcyl.with_crossings(p, d, |intervals| {
+            for &(entry, j) in intervals {
+                if !self.in_csg && entry > best {
+                    break;
+                }
+                let e = &self.segments[j];
+                let x0 = e.a * d.y * d.y * d.y;
+                let x1 = d.y * d.y * (3.0 * e.a * p.y + e.b) - a;
+                let x2 = d.y * (p.y * (3.0 * e.a * p.y + 2.0 * e.b) + e.c) - 2.0 * (p.x * d.x + p.z * d.z);
+                let x3 = p.y * (p.y * (e.a * p.y + e.b) + e.c) + e.d - p.x * p.x - p.z * p.z;
+                let roots = solve_polynomial(3, &[x0, x1, x2, x3], self.sturm, 0.0);
+                let (h1, h2) = self.bcyl.segment_heights(j);
+                for &k in roots.iter().rev() {
+                    let h = p.y + k * d.y;
+                    if h >= self.bcyl.height(h1) && h <= self.bcyl.height(h2) {
+                        push(k, SEGMENT_BASE + j as u32, &mut best, out);
+                    }
                 }
             }
-        }
+        });
     }
 
     /// Outward normal at world point `p`.

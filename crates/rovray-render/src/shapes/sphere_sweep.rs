@@ -8,7 +8,7 @@
 //! union of parts are kept.
 
 use super::{local_unit_ray, world_normal, PrimHit, EPSILON, MAX_DISTANCE};
-use crate::polysolv::solve_polynomial;
+use crate::polysolv::{solve_polynomial, Roots};
 use crate::ray::Ray;
 use glam::DVec3;
 use rovray_scene::{SweepSpline, Transform};
@@ -96,7 +96,7 @@ fn sphere_hits(p: DVec3, d: DVec3, c: DVec3, r: f64) -> Option<[(f64, DVec3); 2]
 
 /// POV-Ray's quick exclusion of roots in (0, 1) before the full solver: the
 /// polynomial in Bernstein form with coefficients of one sign has none.
-fn roots_01(coef: &[f64]) -> Vec<f64> {
+fn roots_01(coef: &[f64]) -> Roots {
     const LCM6: [f64; 7] = [60.0, 10.0, 4.0, 3.0, 4.0, 10.0, 60.0];
     const LCM10: [f64; 11] = [2520.0, 252.0, 56.0, 21.0, 12.0, 10.0, 12.0, 21.0, 56.0, 252.0, 2520.0];
     let degree = coef.len() - 1;
@@ -116,7 +116,7 @@ fn roots_01(coef: &[f64]) -> Vec<f64> {
             d[j] += d[j + 1];
         }
     }
-    Vec::new()
+    Roots::new()
 }
 
 impl SphereSweep {

@@ -231,7 +231,11 @@ impl Superellipsoid {
         if t1 < 1e-4 {
             t1 = 1e-4;
         }
-        let mut dists = vec![t1, t2];
+        // The two clip distances and at most one per plane.
+        let mut buf = [0.0f64; 2 + PLANES.len()];
+        buf[0] = t1;
+        buf[1] = t2;
+        let mut count = 2;
         let w = 1e-10 * (t2 - t1);
         let (lo, hi) = (t1 - w, t2 + w);
         for n in PLANES {
@@ -241,9 +245,11 @@ impl Superellipsoid {
             }
             let t = (0.0 - (p.x * n.x + p.y * n.y + p.z * n.z)) / dn;
             if t >= lo && t <= hi {
-                dists.push(t);
+                buf[count] = t;
+                count += 1;
             }
         }
+        let dists = &mut buf[..count];
         dists.sort_by(f64::total_cmp);
         if dists.len() <= 1 {
             return;

@@ -458,10 +458,10 @@ impl Tracer<'_> {
 
     /// The atmosphere's media over `[0, depth]` of a shadow ray.
     fn shadow_atmosphere(&mut self, ray: &Ray, depth: f64, colour: &mut Rgb, inside: &InteriorStack) {
-        let prepared = self.prepared;
-        let medias: Vec<&super::media::MediaInfo> = prepared.atmosphere.iter().collect();
+        let medias = self.take_atmosphere();
         let mut t = 0.0;
         self.compute_media(&medias, ray, depth, colour, &mut t, true, inside);
+        self.atmosphere = medias;
     }
 
     /// The media of the interiors a shadow ray runs through, up to `depth`.

@@ -59,6 +59,17 @@ struct Interval {
     te2: Rgb,
 }
 
+/// The lists one media integration fills, kept by the tracer for the next
+/// (integrations nest through shadow rays, so it keeps several).
+#[derive(Default)]
+pub(super) struct MediaBuffers {
+    lights: Vec<LitStretch>,
+    stretches: Vec<(bool, f64, f64)>,
+    intervals: Vec<Interval>,
+    starts: Vec<f64>,
+    ends: Vec<f64>,
+}
+
 /// A light's stretch of the segment.
 struct LitStretch {
     light: usize,
@@ -242,7 +253,9 @@ impl<'a> Tracer<'a> {
         if shadow && !use_ext {
             return;
         }
-        let mut lights = Vec::new();
+        let mut buffers = self.media_buffers.pop().unwrap_or_default();
+        let mut lights = std::mem::take(&mut buffers.lights);
+        lights.clear();
         if !shadow {
             for (i, l) in self.scene.lights.iter().enumerate() {
                 // Light-group lights are not matched to the media of their
@@ -265,8 +278,9 @@ impl<'a> Tracer<'a> {
                 }
             }
         }
-        let stretches = lit_intervals(&lights, depth);
-        let intervals = sample_intervals(&stretches, imedia);
+        lit_intervals(&lights, depth, &mut buffers);
+        sample_intervals(&buffers.stretches, imedia, &mut buffers.intervals);
+        let mut intervals = std::mem::take(&mut buffers.intervals);
         let mut pass = Pass {
             medias,
             origin: ray.origin,
@@ -276,7 +290,6 @@ impl<'a> Tracer<'a> {
             lights,
             stack: *stack,
         };
-        let mut intervals = intervals;
         if imedia.media.method == 3 && !all_const_light {
             for iv in &mut intervals {
                 self.adaptive(&mut pass, iv, imedia, aa_threshold);
@@ -294,7 +307,9 @@ impl<'a> Tracer<'a> {
         let t = exp_neg(od);
         *colour = *colour * t + te;
         *transmit *= t.grey();
-        pass.lights.clear();
+        buffers.lights = pass.lights;
+        buffers.intervals = intervals;
+        self.media_buffers.push(buffers);
     }
 
     /// Method 3: `N` samples spread over the interval (up to N/(N+1) of it)
@@ -469,16 +484,26 @@ impl<'a> Tracer<'a> {
     }
 }
 
-/// The lit and unlit stretches of `[0, depth]`, from the lights' stretches.
-fn lit_intervals(lights: &[LitStretch], depth: f64) -> Vec<(bool, f64, f64)> {
+/// The lit and unlit stretches of `[0, depth]`, from the lights' stretches
+/// (into `buffers.stretches`).
+fn lit_intervals(lights: &[LitStretch], depth: f64, buffers: &mut MediaBuffers) {
+    let MediaBuffers {
+        stretches: out,
+        starts: s0,
+        ends: s1,
+        ..
+    } = buffers;
+    out.clear();
     if lights.is_empty() {
-        return vec![(false, 0.0, depth)];
+        out.push((false, 0.0, depth));
+        return;
     }
-    let mut s0: Vec<f64> = lights.iter().map(|l| l.s0).collect();
-    let mut s1: Vec<f64> = lights.iter().map(|l| l.s1).collect();
+    s0.clear();
+    s0.extend(lights.iter().map(|l| l.s0));
+    s1.clear();
+    s1.extend(lights.iter().map(|l| l.s1));
     s0.sort_by(f64::total_cmp);
     s1.sort_by(f64::total_cmp);
-    let mut out = Vec::new();
     if s0[0] > 0.0 {
         out.push((false, 0.0, s0[0]));
     }
@@ -496,16 +521,16 @@ fn lit_intervals(lights: &[LitStretch], depth: f64) -> Vec<(bool, f64, f64)> {
     if end < depth {
         out.push((false, end, depth));
     }
-    out
 }
 
 /// The sampling intervals: each stretch split into equal pieces, lit
-/// stretches getting the `ratio` share of the media's intervals.
-fn sample_intervals(stretches: &[(bool, f64, f64)], imedia: &MediaInfo) -> Vec<Interval> {
+/// stretches getting the `ratio` share of the media's intervals (into
+/// `out`).
+fn sample_intervals(stretches: &[(bool, f64, f64)], imedia: &MediaInfo, out: &mut Vec<Interval>) {
     let m = &imedia.media;
     let count = stretches.len();
     let total = m.intervals.max(count);
-    let mut out = Vec::new();
+    out.clear();
     let mut push = |lit: bool, s0: f64, s1: f64, n: usize| {
         let ds = (s1 - s0) / n as f64;
         for k in 0..n {
@@ -524,7 +549,7 @@ fn sample_intervals(stretches: &[(bool, f64, f64)], imedia: &MediaInfo) -> Vec<I
         let (lit, s0, s1) = stretches[0];
         let n = if !lit && m.densities.is_empty() { 1 } else { total };
         push(lit, s0, s1, n);
-        return out;
+        return;
     }
     let sum: f64 = stretches
         .iter()
@@ -538,7 +563,6 @@ fn sample_intervals(stretches: &[(bool, f64, f64)], imedia: &MediaInfo) -> Vec<I
         push(lit, s0, s1, n);
         remaining -= n;
     }
-    out
 }
 
 #[cfg(test)]
@@ -571,8 +595,12 @@ mod tests {
                 s1: 6.0,
             },
         ];
-        let out = lit_intervals(&lights, 10.0);
-        assert_eq!(out, vec![(false, 0.0, 2.0), (true, 2.0, 6.0), (false, 6.0, 10.0)]);
+        let mut buffers = MediaBuffers::default();
+        lit_intervals(&lights, 10.0, &mut buffers);
+        assert_eq!(
+            buffers.stretches,
+            vec![(false, 0.0, 2.0), (true, 2.0, 6.0), (false, 6.0, 10.0)]
+        );
     }
 
     #[test]

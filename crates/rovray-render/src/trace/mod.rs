@@ -141,6 +141,11 @@ pub struct Tracer<'a> {
     shadow_cache: Vec<[Option<u32>; 2]>,
     /// Position in the media's own random sequence.
     media_random_index: usize,
+    /// Lists of finished media integrations, for the next ones.
+    media_buffers: Vec<media::MediaBuffers>,
+    /// The atmosphere's media, listed once (taken out while they are
+    /// integrated, so nested integrations list them again).
+    atmosphere: Vec<&'a media::MediaInfo>,
     /// Transparent surfaces the shadow rays of the current camera ray may
     /// still pass; when spent, shadow rays count as blocked.
     pub(crate) shadow_budget: u32,
@@ -186,6 +191,15 @@ fn metallic_tint(c: Rgb, amount: f32, pigment: Rgb, cos: f64) -> Rgb {
 }
 
 impl<'a> Tracer<'a> {
+    /// The atmosphere's media for one integration (listed anew only when an
+    /// enclosing integration holds the list); put back afterwards.
+    fn take_atmosphere(&mut self) -> Vec<&'a media::MediaInfo> {
+        match self.atmosphere.is_empty() {
+            false => std::mem::take(&mut self.atmosphere),
+            true => self.prepared.atmosphere.iter().collect(),
+        }
+    }
+
     /// A tracer for one thread; `alpha` keeps the background's transmit.
     pub fn new(prepared: &'a PreparedScene, scene: &'a Scene, alpha: bool) -> Self {
         let modern_opacity = scene.version.has(Behaviour::ModernOpacity);
@@ -204,6 +218,8 @@ impl<'a> Tracer<'a> {
             depth: 0,
             shadow_cache: vec![[None; 2]; scene.lights.len()],
             media_random_index: 0,
+            media_buffers: Vec::new(),
+            atmosphere: prepared.atmosphere.iter().collect(),
             shadow_budget: SHADOW_SURFACES_PER_CAMERA_RAY,
             ray_budget: RAYS_PER_CAMERA_RAY,
         }
@@ -313,10 +329,10 @@ impl<'a> Tracer<'a> {
             if !scene.rainbows.is_empty() {
                 self.apply_rainbows(ray, depth, &mut colour);
             }
-            let prepared = self.prepared;
-            if !prepared.atmosphere.is_empty() {
-                let medias: Vec<&media::MediaInfo> = prepared.atmosphere.iter().collect();
+            if !self.prepared.atmosphere.is_empty() {
+                let medias = self.take_atmosphere();
                 self.compute_media(&medias, ray, depth, &mut colour.rgb, &mut colour.t, false, stack);
+                self.atmosphere = medias;
             }
             if !scene.fogs.is_empty() {
                 self.apply_fogs(ray, depth, &mut colour);

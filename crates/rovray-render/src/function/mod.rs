@@ -31,6 +31,18 @@ fn truth(c: bool) -> f64 {
     }
 }
 
+/// Runs `f` on `n` zeroed floats: on the stack for the usual few (local
+/// variables, call arguments), so that function calls do not allocate.
+fn with_scratch<R>(n: usize, f: impl FnOnce(&mut [f64]) -> R) -> R {
+    const ON_STACK: usize = 16;
+    if n <= ON_STACK {
+        let mut buf = [0.0; ON_STACK];
+        f(&mut buf[..n])
+    } else {
+        f(&mut vec![0.0; n])
+    }
+}
+
 /// Calls `f` with `args` (its arity); float functions return slot 0.
 pub fn call(f: &Function, args: &[f64], ctx: &PatternContext) -> [f64; 5] {
     let mut regs = [0.0; 3];
@@ -42,13 +54,13 @@ pub fn call(f: &Function, args: &[f64], ctx: &PatternContext) -> [f64; 5] {
     let p = DVec3::new(regs[0], regs[1], regs[2]);
     match &f.body {
         FunctionBody::Expr { expr, locals } => {
-            let mut slots = vec![0.0; *locals as usize];
             let env = Env {
                 regs,
                 params: args,
                 ctx,
             };
-            [env.eval(expr, &mut slots), 0.0, 0.0, 0.0, 0.0]
+            let v = with_scratch(*locals as usize, |slots| env.eval(expr, slots));
+            [v, 0.0, 0.0, 0.0, 0.0]
         }
         FunctionBody::Internal { number, cache } => {
             let noise = |q: DVec3, g: u8| crate::noise::noise(q, g);
@@ -191,13 +203,17 @@ impl Env<'_> {
                 }
                 acc
             }
-            Expr::Call(f, args) => {
-                let a: Vec<f64> = args.iter().map(|x| self.eval(x, locals)).collect();
-                call(f, &a, self.ctx)[0]
-            }
-            Expr::Member(f, args, m) => {
-                let a: Vec<f64> = args.iter().map(|x| self.eval(x, locals)).collect();
-                let r = call(f, &a, self.ctx);
+            Expr::Call(f, args) => with_scratch(args.len(), |a| {
+                for (slot, x) in a.iter_mut().zip(args) {
+                    *slot = self.eval(x, locals);
+                }
+                call(f, a, self.ctx)[0]
+            }),
+            Expr::Member(f, args, m) => with_scratch(args.len(), |a| {
+                for (slot, x) in a.iter_mut().zip(args) {
+                    *slot = self.eval(x, locals);
+                }
+                let r = call(f, a, self.ctx);
                 match m {
                     // Beyond the result POV-Ray reads the first argument.
                     Member::Index(i) if (*i as usize) < f.result_size() => r[*i as usize],
@@ -205,7 +221,7 @@ impl Env<'_> {
                     Member::Gray => 0.297 * r[0] + 0.589 * r[1] + 0.114 * r[2],
                     Member::Hf => (r[0] + r[1] / 255.0) * 0.996093,
                 }
-            }
+            }),
         }
     }
 }

@@ -16,6 +16,11 @@ const HTOL: f64 = 1e-8;
 
 type Q = [f64; 4];
 
+thread_local! {
+    /// The iterates of the last point tested, kept between rays.
+    static ITERATES: std::cell::Cell<Vec<Q>> = const { std::cell::Cell::new(Vec::new()) };
+}
+
 /// A prepared Julia fractal.
 #[derive(Clone, Debug)]
 pub struct Julia {
@@ -267,6 +272,12 @@ impl Julia {
 
     /// Pushes the surface crossings of a world ray.
     pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
+        let mut stack = ITERATES.take();
+        self.intersect_with(ray, transform, out, &mut stack);
+        ITERATES.set(stack);
+    }
+
+    fn intersect_with(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>, stack: &mut Vec<Q>) {
         let (o, mut d, len) = match transform {
             Some(t) => {
                 let d = t.inverse_direction(ray.direction);
@@ -301,16 +312,15 @@ impl Julia {
         if depth < TOL {
             depth = TOL;
         }
-        let mut stack = Vec::with_capacity(self.f.iterations + 1);
         let mut next = d * depth + o;
-        let (mut cur, mut dist) = self.d_iterate(next, d, &mut stack);
+        let (mut cur, mut dist) = self.d_iterate(next, d, stack);
         if cur {
             next += d * (2.0 * TOL);
             depth += 2.0 * TOL;
             if depth > depth_max {
                 return;
             }
-            (cur, dist) = self.d_iterate(next, d, &mut stack);
+            (cur, dist) = self.d_iterate(next, d, stack);
         }
         let prec = self.f.step;
         while depth < depth_max {
@@ -326,7 +336,7 @@ impl Julia {
                 }
                 ip = next;
                 next += d * dist;
-                let (n, dn) = self.d_iterate(next, d, &mut stack);
+                let (n, dn) = self.d_iterate(next, d, stack);
                 if n != cur {
                     depth -= dist;
                     nxt = n;
@@ -338,7 +348,7 @@ impl Julia {
             while dist > TOL {
                 dist *= 0.5;
                 let mid = ip + d * dist;
-                if self.iterate(mid, &mut stack).is_ok() == cur {
+                if self.iterate(mid, stack).is_ok() == cur {
                     ip = mid;
                     depth += dist;
                     if depth > depth_max {
@@ -366,9 +376,10 @@ impl Julia {
     /// The unit normal at world point `p`.
     pub fn normal(&self, p: DVec3, transform: Option<&Transform>) -> DVec3 {
         let local = transform.map_or(p, |t| t.inverse_point(p));
-        let mut stack = Vec::with_capacity(self.f.iterations + 1);
+        let mut stack = ITERATES.take();
         let _ = self.iterate(local, &mut stack);
         let n = self.normal_from(&stack, self.f.iterations);
+        ITERATES.set(stack);
         let n = match transform {
             Some(t) => t.normal(n),
             None => n,
@@ -378,8 +389,10 @@ impl Julia {
 
     /// Whether a local point stays in the set.
     pub fn inside_local(&self, p: DVec3) -> bool {
-        let mut stack = Vec::with_capacity(self.f.iterations + 1);
-        self.iterate(p, &mut stack).is_ok()
+        let mut stack = ITERATES.take();
+        let inside = self.iterate(p, &mut stack).is_ok();
+        ITERATES.set(stack);
+        inside
     }
 
     /// The local bounding box (the bounding sphere's cube).

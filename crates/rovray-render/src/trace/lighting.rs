@@ -474,6 +474,7 @@ impl Tracer<'_> {
             let mut t = 0.0;
             self.compute_media(&medias, ray, depth, colour, &mut t, true, inside);
         }
+        self.give_back_media(medias);
     }
 
     /// The light colour arriving at `p` along the shadow ray towards the

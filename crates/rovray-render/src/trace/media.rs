@@ -209,14 +209,24 @@ impl<'a> Tracer<'a> {
         table[self.media_random_index]
     }
 
-    /// The media of the interiors on `stack`, in list order.
-    pub(super) fn interior_media(&self, stack: &InteriorStack) -> Vec<&'a MediaInfo> {
+    /// The media of the interiors on `stack`, in list order (in a list
+    /// from the tracer's pool; hand it back with [`Tracer::give_back_media`]).
+    pub(super) fn interior_media(&mut self, stack: &InteriorStack) -> Vec<&'a MediaInfo> {
         let prepared = self.prepared;
-        stack
-            .ids()
-            .iter()
-            .flat_map(|&i| prepared.interior_media[i as usize].iter())
-            .collect()
+        let mut list = self.media_lists.pop().unwrap_or_default();
+        list.extend(
+            stack
+                .ids()
+                .iter()
+                .flat_map(|&i| prepared.interior_media[i as usize].iter()),
+        );
+        list
+    }
+
+    /// Returns a list [`Tracer::interior_media`] gave out to the pool.
+    pub(super) fn give_back_media(&mut self, mut list: Vec<&'a MediaInfo>) {
+        list.clear();
+        self.media_lists.push(list);
     }
 
     /// Integrates `medias` over `[0, depth]` of `ray`, changing `colour`

@@ -143,6 +143,11 @@ pub struct Tracer<'a> {
     media_random_index: usize,
     /// Lists of finished media integrations, for the next ones.
     media_buffers: Vec<media::MediaBuffers>,
+    /// Lists for the media of interiors, kept between rays.
+    media_lists: Vec<Vec<&'a media::MediaInfo>>,
+    /// Lists for the texture-map patterns around the texture being
+    /// shaded, kept between surfaces.
+    warp_lists: Vec<Vec<&'a rovray_scene::Pattern>>,
     /// The atmosphere's media, listed once (taken out while they are
     /// integrated, so nested integrations list them again).
     atmosphere: Vec<&'a media::MediaInfo>,
@@ -220,6 +225,8 @@ impl<'a> Tracer<'a> {
             media_random_index: 0,
             media_buffers: Vec::new(),
             atmosphere: prepared.atmosphere.iter().collect(),
+            warp_lists: Vec::new(),
+            media_lists: Vec::new(),
             shadow_budget: SHADOW_SURFACES_PER_CAMERA_RAY,
             ray_budget: RAYS_PER_CAMERA_RAY,
         }
@@ -316,6 +323,7 @@ impl<'a> Tracer<'a> {
                     if !medias.is_empty() {
                         self.compute_media(&medias, ray, hit.t, &mut c.rgb, &mut c.t, false, stack);
                     }
+                    self.give_back_media(medias);
                 }
                 (c, hit.t)
             }
@@ -390,7 +398,8 @@ impl<'a> Tracer<'a> {
                 .uv(p, part, leaf.transform.as_deref(), mat.uv_transform.as_deref())
         });
         let outer_uv = crate::pattern::set_surface_uv(uv);
-        let mut warps = Vec::new();
+        // One list per nesting level (reflections shade inside shading).
+        let mut warps = self.warp_lists.pop().unwrap_or_default();
         let c = match mesh_triangle_textures(leaf, hit, p, from_inside && mat.interior_texture.is_some()) {
             Some(MeshTextures::One(t)) => self.texture_colour(t, p, &mut warps, &at),
             Some(MeshTextures::Three(list)) => {
@@ -404,6 +413,8 @@ impl<'a> Tracer<'a> {
             }
             None => self.texture_colour(texture, p, &mut warps, &at),
         };
+        warps.clear();
+        self.warp_lists.push(warps);
         crate::pattern::set_surface_uv(outer_uv);
         self.depth -= 1;
         c

@@ -177,6 +177,94 @@ pub fn all_hits(
     }
 }
 
+/// The scratch lists [`nearest_hit`] works in.
+struct NearestLists<'s> {
+    hits: &'s mut Vec<Hit>,
+    prims: &'s mut Vec<crate::shapes::PrimHit>,
+    owners: &'s mut Vec<u32>,
+    order: &'s mut Vec<u32>,
+}
+
+/// Of an object tree's hits in `(min_t, max_t]`, the one closest-hit
+/// selection keeps: the nearest, and of equally near ones the first in
+/// [`all_hits`]'s order. An intersection tests its children's hits in
+/// increasing distance and stops at the first inside all the others, instead
+/// of testing every hit.
+fn nearest_hit(
+    scene: &PreparedScene,
+    node: &Node,
+    ray: &Ray,
+    box_ray: &BoxRay,
+    kind: RayKind,
+    (min_t, max_t): (f64, f64),
+    lists: &mut NearestLists,
+) -> Option<Hit> {
+    lists.hits.clear();
+    match node {
+        Node::Clipped { inner, clips, bounds } if clips.is_empty() => {
+            // Every bound object must be hit somewhere ahead or contain the origin.
+            for b in bounds {
+                all_hits(scene, b, ray, box_ray, RayKind::Probe, lists.hits, lists.prims);
+                let hit = lists.hits.iter().any(|h| h.t >= BOUND_MIN_DEPTH);
+                lists.hits.clear();
+                if !hit && !inside(scene, b, ray.origin) {
+                    return None;
+                }
+            }
+            nearest_hit(scene, inner, ray, box_ray, kind, (min_t, max_t), lists)
+        }
+        Node::Csg {
+            op: CsgOp::Intersection,
+            children,
+            bounds,
+            boxed,
+        } => {
+            lists.owners.clear();
+            for (i, child) in children.iter().enumerate() {
+                if let Some((lo, hi)) = bounds[i] {
+                    if box_ray.entry(lo, hi, f64::INFINITY).is_none() {
+                        continue;
+                    }
+                }
+                all_hits(scene, child, ray, box_ray, kind, lists.hits, lists.prims);
+                lists.owners.resize(lists.hits.len(), i as u32);
+            }
+            let hits = &*lists.hits;
+            lists.order.clear();
+            lists
+                .order
+                .extend((0..hits.len() as u32).filter(|&k| hits[k as usize].t > min_t && hits[k as usize].t <= max_t));
+            // Stable: equally near hits keep their order.
+            lists
+                .order
+                .sort_by(|&a, &b| hits[a as usize].t.total_cmp(&hits[b as usize].t));
+            lists.order.iter().map(|&k| k as usize).find_map(|k| {
+                let h = hits[k];
+                let p = ray.at(h.t);
+                let owner = lists.owners[k] as usize;
+                let inside_others = children
+                    .iter()
+                    .zip(bounds)
+                    .zip(boxed)
+                    .enumerate()
+                    .filter(|&(j, _)| j != owner)
+                    .all(|(_, ((c, b), &boxed))| (!boxed || contains(b, p)) && inside(scene, c, p));
+                inside_others.then_some(h)
+            })
+        }
+        _ => {
+            all_hits(scene, node, ray, box_ray, kind, lists.hits, lists.prims);
+            let mut best: Option<Hit> = None;
+            for h in lists.hits.iter() {
+                if h.t > min_t && h.t <= max_t && best.is_none_or(|b| h.t < b.t) {
+                    best = Some(*h);
+                }
+            }
+            best
+        }
+    }
+}
+
 /// The nearest hit of one object tree at `t >= min_t`, visibility flags
 /// ignored.
 pub fn nearest_hit_of(scene: &PreparedScene, node: &Node, ray: &Ray, min_t: f64, scratch: &mut Scratch) -> Option<f64> {
@@ -205,6 +293,10 @@ pub struct Scratch {
     hits: Vec<Hit>,
     prims: Vec<crate::shapes::PrimHit>,
     stack: Vec<(u32, f64)>,
+    /// The child of an intersection each of `hits` came from.
+    owners: Vec<u32>,
+    /// `hits` in increasing distance.
+    order: Vec<u32>,
 }
 
 /// The closest hit with `min_t < t < max_t`, skipping objects by `kind`.
@@ -235,7 +327,13 @@ pub fn closest_item_hit(
     let mut best: Option<(Hit, u32)> = None;
     let shadow = kind == RayKind::Shadow;
     crate::shapes::set_shadow_rays(shadow);
-    let Scratch { hits, prims, stack } = scratch;
+    let Scratch {
+        hits,
+        prims,
+        stack,
+        owners,
+        order,
+    } = scratch;
     let mut test = |item: u32, limit: f64| -> f64 {
         let it = &scene.items[item as usize];
         // Like POV-Ray's Find_Intersection, every object's own box is
@@ -251,6 +349,7 @@ pub fn closest_item_hit(
             }
         }
         let mut limit = limit;
+        let limit_before = limit;
         let mut consider = |h: Hit| {
             let earlier = best.is_none_or(|(_, b)| item < b);
             if h.t > min_t && (h.t < limit || (h.t == limit && earlier)) {
@@ -283,10 +382,14 @@ pub fn closest_item_hit(
                 }
             }
             node => {
-                hits.clear();
-                all_hits(scene, node, ray, &box_ray, kind, hits, prims);
-                for h in hits.iter() {
-                    if consider(*h) {
+                let mut lists = NearestLists {
+                    hits,
+                    prims,
+                    owners,
+                    order,
+                };
+                if let Some(h) = nearest_hit(scene, node, ray, &box_ray, kind, (min_t, limit_before), &mut lists) {
+                    if consider(h) {
                         return -1.0;
                     }
                 }

@@ -152,6 +152,48 @@ proptest! {
     }
 
     #[test]
+    fn an_intersection_yields_its_nearest_hit_inside_every_child(
+        parts in proptest::collection::vec((shape(), any::<bool>()), 2..5),
+        origin in vec3(), d in direction()
+    ) {
+        // Intersections (and differences: inverted children) test their
+        // children's hits nearest first and stop early; the hit must be the
+        // one every hit tested in written order gives.
+        let children = parts
+            .iter()
+            .map(|(s, inverted)| {
+                let mut o = leaf(s.clone());
+                if *inverted {
+                    o.invert();
+                }
+                o
+            })
+            .collect();
+        let mut o = Object::new(
+            Shape::Csg(Csg { op: CsgOp::Intersection, children, light_group: None }),
+            Span::default(),
+        );
+        o.texture = Some(Arc::new(Default::default()));
+        let p = scene_of(vec![o]);
+        let ray = Ray::new(origin * 4.0 - d * 10.0, d);
+        let found = closest_hit(&p, &ray, RayKind::Image, 1e-6, f64::INFINITY, &mut Scratch::default());
+        let mut hits = Vec::new();
+        let box_ray = crate::bvh::BoxRay::new(ray.origin, ray.direction);
+        crate::intersect::all_hits(&p, &p.items[0].node, &ray, &box_ray, RayKind::Image, &mut hits, &mut Vec::new());
+        let mut reference: Option<crate::intersect::Hit> = None;
+        for h in hits.iter().filter(|h| h.t > 1e-6) {
+            if reference.is_none_or(|r| h.t < r.t) {
+                reference = Some(*h);
+            }
+        }
+        match (found, reference) {
+            (Some(a), Some(b)) => prop_assert!(a.t == b.t && a.leaf == b.leaf, "{a:?} vs {b:?}"),
+            (None, None) => {}
+            (a, b) => prop_assert!(false, "nearest-first {a:?}, every hit {b:?}"),
+        }
+    }
+
+    #[test]
     fn the_bvh_finds_the_nearest_of_all_spheres(
         spheres in proptest::collection::vec((vec3(), 0.05..0.6f64), 1..80),
         origin in vec3(), d in direction()

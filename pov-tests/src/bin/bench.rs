@@ -5,6 +5,13 @@
 //!
 //! usage: bench [--rovray PATH] [--size WxH] [--aa THRESHOLD] [--filter TEXT]
 //!              [--limit N] [--markdown FILE] [--no-corpus] [--no-generated]
+//!        bench --parse [--rovray PATH] [--markdown FILE]
+//!
+//! `--parse` measures parsing alone (issue 3's measure): the generated
+//! 500 000-triangle mesh2 and 100 000 spheres made in a `#while` loop, each
+//! parsed three times by both renderers alternating (rendered at 16×12);
+//! the best of each is compared: rovray's printed parse time against
+//! POV-Ray's own "Parse Time".
 //!
 //! `--limit N` keeps N corpus scenes spread evenly over the list (the
 //! generated scenes always run); `--filter` narrows the corpus scenes.
@@ -29,6 +36,7 @@ struct Config {
     markdown: Option<PathBuf>,
     corpus: bool,
     generated: bool,
+    parse: bool,
 }
 
 /// What one run of a renderer cost.
@@ -51,7 +59,7 @@ struct Row {
 
 fn usage() -> ! {
     eprintln!(
-        "usage: bench [--rovray PATH] [--size WxH] [--aa T] [--filter TEXT] [--limit N] [--markdown FILE] [--no-corpus] [--no-generated]"
+        "usage: bench [--rovray PATH] [--size WxH] [--aa T] [--filter TEXT] [--limit N] [--markdown FILE] [--no-corpus] [--no-generated]\n       bench --parse [--rovray PATH] [--markdown FILE]"
     );
     std::process::exit(2)
 }
@@ -67,6 +75,7 @@ fn config() -> Config {
         markdown: None,
         corpus: true,
         generated: true,
+        parse: false,
     };
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
@@ -79,6 +88,11 @@ fn config() -> Config {
             }
             "--no-generated" => {
                 c.generated = false;
+                i += 1;
+                continue;
+            }
+            "--parse" => {
+                c.parse = true;
                 i += 1;
                 continue;
             }
@@ -186,6 +200,88 @@ fn sphere_scene(dir: &Path, n: usize) -> PathBuf {
     let p = dir.join(format!("spheres_{n}.pov"));
     std::fs::write(&p, s).expect("write generated scene");
     p
+}
+
+/// Writes 100 000 spheres made by a `#while` loop with `rand` positions and
+/// colours: the evaluator's cost per object statement.
+fn while_spheres_scene(dir: &Path) -> PathBuf {
+    let s = "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { location <0, 0, -300> look_at 0 }\n\
+             light_source { <100, 300, -200> rgb 1 }\n#declare R = seed(42);\n#declare I = 0;\n\
+             #while (I < 100000)\n  sphere { <rand(R) * 200 - 100, rand(R) * 200 - 100, rand(R) * 200 - 100>, 0.5\n\
+             \x20   pigment { rgb <rand(R), rand(R), rand(R)> } }\n  #declare I = I + 1;\n#end\n";
+    let p = dir.join("while_spheres_100k.pov");
+    std::fs::write(&p, s).expect("write generated scene");
+    p
+}
+
+/// Seconds from a line of `text` holding `key`, read by `value`.
+fn seconds_after(text: &str, key: &str, value: impl Fn(&str) -> Option<f64>) -> Option<f64> {
+    text.lines().find(|l| l.contains(key)).and_then(value)
+}
+
+/// rovray's parse seconds ("rovray: parse 0.340 s, render …").
+fn rovray_parse_seconds(stderr: &str) -> Option<f64> {
+    seconds_after(stderr, "rovray: parse", |l| {
+        l.split("parse ").nth(1)?.split(" s").next()?.trim().parse().ok()
+    })
+}
+
+/// POV-Ray's "Parse Time: … (1.456 seconds)".
+fn povray_parse_seconds(stderr: &str) -> Option<f64> {
+    seconds_after(stderr, "Parse Time", |l| {
+        l.rsplit('(').next()?.split(" seconds").next()?.trim().parse().ok()
+    })
+}
+
+/// `--parse`: the best of three alternating parses of each generated scene.
+fn parse_bench(c: &Config, work: &Path) {
+    let scenes = [
+        ("mesh2, 500k triangles", mesh2_scene(work)),
+        ("100k spheres in `#while`", while_spheres_scene(work)),
+    ];
+    let mut table = String::from(
+        "| scene | text MB | rovray parse s | POV-Ray Parse Time s | ratio | rovray MB/s |\n|---|---|---|---|---|---|\n",
+    );
+    println!(
+        "{:<28} {:>8} {:>14} {:>14} {:>7} {:>11}",
+        "scene", "text MB", "rovray parse", "POV-Ray parse", "ratio", "rovray MB/s"
+    );
+    for (name, path) in &scenes {
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let file = path.file_name().unwrap_or_default().to_string_lossy().to_string();
+        let args = [format!("+I{file}"), "+W16".into(), "+H12".into(), "-A".into()];
+        let (mut best_rov, mut best_pov) = (f64::INFINITY, f64::INFINITY);
+        for _ in 0..3 {
+            let (_, err) = measure(
+                Command::new(&c.rovray)
+                    .args(&args)
+                    .arg(format!("+O{}", work.join("parse.png").display()))
+                    .current_dir(dir),
+            );
+            best_rov = best_rov.min(rovray_parse_seconds(&err).unwrap_or(f64::NAN));
+            let (_, err) = measure(
+                Command::new("povray")
+                    .args(&args)
+                    .args(["-D", "+L/usr/share/povray-3.7/include"])
+                    .arg(format!("+O{}", work.join("parse.png").display()))
+                    .current_dir(dir),
+            );
+            best_pov = best_pov.min(povray_parse_seconds(&err).unwrap_or(f64::NAN));
+        }
+        let mb = std::fs::metadata(path).map_or(0.0, |m| m.len() as f64 / 1e6);
+        let rate = mb / best_rov;
+        println!(
+            "{name:<28} {mb:>8.1} {best_rov:>14.3} {best_pov:>14.3} {:>7.3} {rate:>11.1}",
+            best_rov / best_pov
+        );
+        table.push_str(&format!(
+            "| {name} | {mb:.1} | {best_rov:.3} | {best_pov:.3} | {:.3} | {rate:.1} |\n",
+            best_rov / best_pov
+        ));
+    }
+    if let Some(md) = &c.markdown {
+        std::fs::write(md, table).expect("write markdown");
+    }
 }
 
 /// Writes a 500 000-triangle mesh2: a 501 × 501 vertex grid with random
@@ -309,6 +405,11 @@ fn main() {
     }
     let work = std::env::temp_dir().join(format!("rovray-bench-{}", std::process::id()));
     std::fs::create_dir_all(&work).expect("work folder");
+    if c.parse {
+        parse_bench(&c, &work);
+        let _ = std::fs::remove_dir_all(&work);
+        return;
+    }
     let mut scenes = Vec::new();
     if c.corpus {
         let mut corpus = corpus_scenes(&root);

@@ -86,15 +86,15 @@ pub enum Primitive {
     /// Egg of two spheres and a spindle-torus connection.
     Ovus(ovus::Ovus),
     /// A sphere swept along a spline.
-    SphereSweep(sphere_sweep::SphereSweep),
+    SphereSweep(Box<sphere_sweep::SphereSweep>),
     /// A surface of three functions of (u, v).
     Parametric(Box<parametric::ParametricShape>),
     /// Quadric in world space.
-    Quadric(quadric::Quadric),
+    Quadric(Box<quadric::Quadric>),
     /// Polynomial surface.
-    Poly(poly::Poly),
+    Poly(Box<poly::Poly>),
     /// Flat or smooth triangle in world space.
-    Triangle(triangle::Triangle),
+    Triangle(Box<triangle::Triangle>),
     /// Triangle mesh.
     Mesh(triangle::Mesh),
     /// Polygon in its plane.
@@ -102,15 +102,15 @@ pub enum Primitive {
     /// Superellipsoid.
     Superellipsoid(superellipsoid::Superellipsoid),
     /// Lathe.
-    Lathe(lathe::Lathe),
+    Lathe(Box<lathe::Lathe>),
     /// Surface of revolution.
-    Sor(sor::Sor),
+    Sor(Box<sor::Sor>),
     /// Prism.
-    Prism(prism::Prism),
+    Prism(Box<prism::Prism>),
     /// Blob.
     Blob(blob::Blob),
     /// One extruded glyph of a `text` object.
-    Glyph(glyph::GlyphShape),
+    Glyph(Box<glyph::GlyphShape>),
     /// Isosurface.
     Isosurface(Box<isosurface::IsoShape>),
     /// Height field.
@@ -199,18 +199,21 @@ impl Primitive {
                 spheres,
                 tolerance,
             } => (
-                Primitive::SphereSweep(sphere_sweep::SphereSweep::new(*spline, spheres, *tolerance)),
+                Primitive::SphereSweep(Box::new(sphere_sweep::SphereSweep::new(*spline, spheres, *tolerance))),
                 user,
             ),
             Shape::Ovus { bottom, top, sturm } => (Primitive::Ovus(ovus::Ovus::new(*bottom, *top, *sturm)), user),
-            Shape::Quadric { coeffs } => (Primitive::Quadric(quadric::Quadric { c: *coeffs }), None),
+            Shape::Quadric { coeffs } => (Primitive::Quadric(Box::new(quadric::Quadric { c: *coeffs })), None),
             Shape::Poly { order, coeffs, sturm } => (
-                Primitive::Poly(poly::Poly::new(*order as usize, coeffs.clone(), *sturm)),
+                Primitive::Poly(Box::new(poly::Poly::new(*order as usize, coeffs.clone(), *sturm))),
                 user,
             ),
-            Shape::Triangle { points } => (Primitive::Triangle(triangle::Triangle::new(*points, None)), None),
+            Shape::Triangle { points } => (
+                Primitive::Triangle(Box::new(triangle::Triangle::new(*points, None))),
+                None,
+            ),
             Shape::SmoothTriangle { points, normals } => (
-                Primitive::Triangle(triangle::Triangle::new(*points, Some(*normals))),
+                Primitive::Triangle(Box::new(triangle::Triangle::new(*points, Some(*normals)))),
                 None,
             ),
             Shape::Mesh(data) => (Primitive::Mesh(triangle::Mesh::new(data.clone())), user),
@@ -219,10 +222,13 @@ impl Primitive {
                 Primitive::Superellipsoid(superellipsoid::Superellipsoid::new(*e, *n)),
                 user,
             ),
-            Shape::Lathe { spline, points, sturm } => {
-                (Primitive::Lathe(lathe::Lathe::new(*spline, points, *sturm)), user)
+            Shape::Lathe { spline, points, sturm } => (
+                Primitive::Lathe(Box::new(lathe::Lathe::new(*spline, points, *sturm))),
+                user,
+            ),
+            Shape::Sor { points, open, sturm } => {
+                (Primitive::Sor(Box::new(sor::Sor::new(points, *open, *sturm))), user)
             }
-            Shape::Sor { points, open, sturm } => (Primitive::Sor(sor::Sor::new(points, *open, *sturm)), user),
             Shape::Prism {
                 spline,
                 conic,
@@ -232,7 +238,9 @@ impl Primitive {
                 open,
                 sturm,
             } => (
-                Primitive::Prism(prism::Prism::new(*spline, *conic, *h1, *h2, points, *open, *sturm)),
+                Primitive::Prism(Box::new(prism::Prism::new(
+                    *spline, *conic, *h1, *h2, points, *open, *sturm,
+                ))),
                 user,
             ),
             Shape::Blob {
@@ -240,7 +248,7 @@ impl Primitive {
                 components,
                 sturm,
             } => (Primitive::Blob(blob::Blob::new(components, *threshold, *sturm)), user),
-            Shape::Glyph { glyph } => (Primitive::Glyph(glyph::GlyphShape::new(glyph)), user),
+            Shape::Glyph { glyph } => (Primitive::Glyph(Box::new(glyph::GlyphShape::new(glyph))), user),
             Shape::Isosurface(iso) => (
                 Primitive::Isosurface(Box::new(isosurface::IsoShape::new(iso, patterns.clone()))),
                 user,

@@ -43,6 +43,58 @@ pub struct Comparison {
     pub verdict: Verdict,
 }
 
+/// Per-channel mean and standard deviation (in 1/255 steps) of each of
+/// the 4×4 tiles of an image, for scenes whose pixels are random (`crand`):
+/// what must agree there is the noise's level and strength, not its pixels.
+pub fn tile_statistics(img: &RgbImage) -> Vec<[(f64, f64); 3]> {
+    let (w, h) = img.dimensions();
+    let mut out = Vec::new();
+    for ty in 0..4 {
+        for tx in 0..4 {
+            let mut sum = [0.0f64; 3];
+            let mut sq = [0.0f64; 3];
+            let mut n = 0.0;
+            for y in ty * h / 4..(ty + 1) * h / 4 {
+                for x in tx * w / 4..(tx + 1) * w / 4 {
+                    let p = img.get_pixel(x, y);
+                    for c in 0..3 {
+                        let v = p[c] as f64;
+                        sum[c] += v;
+                        sq[c] += v * v;
+                    }
+                    n += 1.0;
+                }
+            }
+            out.push(std::array::from_fn(|c| {
+                let mean = sum[c] / n;
+                (mean, (sq[c] / n - mean * mean).max(0.0).sqrt())
+            }));
+        }
+    }
+    out
+}
+
+/// Whether two images of a random scene agree in every tile's mean (within
+/// 2/255) and noise strength (standard deviations within 15 % and 1.5/255);
+/// None when they do, else what differs.
+pub fn statistics_differ(ours: &RgbImage, reference: &RgbImage) -> Option<String> {
+    if ours.dimensions() != reference.dimensions() {
+        return Some("sizes differ".into());
+    }
+    let (a, b) = (tile_statistics(ours), tile_statistics(reference));
+    for (k, (ta, tb)) in a.iter().zip(&b).enumerate() {
+        for c in 0..3 {
+            let ((ma, sa), (mb, sb)) = (ta[c], tb[c]);
+            if (ma - mb).abs() > 2.0 || (sa - sb).abs() > 0.15 * sb.max(sa) + 1.5 {
+                return Some(format!(
+                    "tile {k} channel {c}: mean {ma:.2} vs {mb:.2}, deviation {sa:.2} vs {sb:.2}"
+                ));
+            }
+        }
+    }
+    None
+}
+
 /// Compares `ours` with `reference` pixel by pixel.
 pub fn compare(ours: &RgbImage, reference: &RgbImage) -> Comparison {
     if ours.dimensions() != reference.dimensions() {

@@ -1,11 +1,13 @@
 //! Renders every scene in pov-tests/scenes with rovray and compares it with
 //! POV-Ray's reference image in pov-tests/reference. Every scene must be
 //! exact; a scene whose first line reads `// tolerance: close (reason)` only
-//! needs to be close. A failing scene leaves rovray | reference | difference
-//! in pov-tests/out/NAME.png.
+//! needs to be close, and one whose first line reads `// tolerance:
+//! statistics (reason)` (random per pixel, as `crand`) must agree in each
+//! tile's mean and noise strength. A failing scene leaves rovray | reference
+//! | difference in pov-tests/out/NAME.png.
 
 use libtest_mimic::{Arguments, Failed, Trial};
-use pov_tests::{compare, render_file, scene_options, side_by_side, Verdict};
+use pov_tests::{compare, render_file, scene_options, side_by_side, statistics_differ, Verdict};
 use std::path::{Path, PathBuf};
 
 const WIDTH: u32 = 160;
@@ -19,6 +21,12 @@ fn check(scene: &Path, reference: &Path, out_dir: &Path) -> Result<(), Failed> {
         .is_some_and(|l| l.starts_with("// tolerance: close"));
     let reference = image::open(reference).map_err(|e| format!("reference: {e}"))?.to_rgb8();
     let ours = render_file(scene, WIDTH, HEIGHT, &scene_options(&text))?;
+    if text.starts_with("// tolerance: statistics") {
+        return match statistics_differ(&ours, &reference) {
+            None => Ok(()),
+            Some(why) => Err(why.into()),
+        };
+    }
     let c = compare(&ours, &reference);
     let ok = c.verdict == Verdict::Exact || (close_ok && c.verdict == Verdict::Close);
     if ok {

@@ -231,7 +231,7 @@ impl Tracer<'_> {
         if full_area {
             return self.full_area_light(light, lc, s);
         }
-        shade(light, s, lc, l, cos, backside)
+        shade(light, s, lc, l, cos, backside, &mut self.crand_state)
     }
 
     /// `area_illumination`: every sample of the grid shaded on its own with
@@ -264,7 +264,7 @@ impl Tracer<'_> {
                         continue;
                     }
                 }
-                sum += shade(light, s, ls, l, cos, backside);
+                sum += shade(light, s, ls, l, cos, backside, &mut self.crand_state);
             }
         }
         sum
@@ -618,6 +618,13 @@ fn texture_filter(prepared: &PreparedScene, texture: &Texture, q: DVec3, cos: f6
     colour
 }
 
+/// POV-Ray's `POV_rand`: a linear congruential step of `state`, as a
+/// fraction of 2³² − 1 (0 to 1).
+fn pov_rand(state: &mut u32) -> f64 {
+    *state = state.wrapping_mul(1_812_433_253).wrapping_add(12_345);
+    *state as f64 / u32::MAX as f64
+}
+
 /// The fixed inputs of one area-light shadow evaluation.
 struct AreaContext<'l> {
     index: usize,
@@ -631,7 +638,8 @@ struct AreaContext<'l> {
 
 /// Diffuse, phong and specular light `lc` arriving along `l`
 /// (`cos = N·l`); fill lights and back sides get no highlights.
-fn shade(light: &LightSource, s: &LayerShading, lc: Rgb, l: DVec3, cos: f64, backside: bool) -> Rgb {
+/// `crand` is the tracer's generator for `crand` darkening.
+fn shade(light: &LightSource, s: &LayerShading, lc: Rgb, l: DVec3, cos: f64, backside: bool, crand: &mut u32) -> Rgb {
     let f = s.finish;
     let (n, d, c) = (s.normal, s.view, s.colour);
     let mut sum = Rgb::BLACK;
@@ -643,7 +651,10 @@ fn shade(light: &LightSource, s: &LayerShading, lc: Rgb, l: DVec3, cos: f64, bac
         } else {
             ca.powf(f.brilliance as f64)
         };
-        let k = i * (kd as f64 * s.opacity as f64);
+        let mut k = i * (kd as f64 * s.opacity as f64);
+        if f.crand > 0.0 {
+            k -= pov_rand(crand) * f.crand as f64;
+        }
         sum += c * (k as f32) * lc;
     }
     if light.kind != LightKind::Fill && !backside {
@@ -782,5 +793,19 @@ mod tests {
             (o.length() - 2f64.sqrt() * 0.499 * 2.0 / 2f64.sqrt()).abs() < 1e-9,
             "{o}"
         );
+    }
+}
+
+#[cfg(test)]
+mod crand_tests {
+    #[test]
+    fn pov_rand_follows_povrays_generator() {
+        let mut state = 0u32;
+        let first = super::pov_rand(&mut state);
+        assert_eq!(state, 12_345);
+        assert!((first - 12_345.0 / 4_294_967_295.0).abs() < 1e-18);
+        let second = super::pov_rand(&mut state);
+        assert_eq!(state, 12_345u32.wrapping_mul(1_812_433_253).wrapping_add(12_345));
+        assert!((0.0..=1.0).contains(&second));
     }
 }

@@ -141,6 +141,9 @@ pub struct Tracer<'a> {
     shadow_cache: Vec<[Option<u32>; 2]>,
     /// Position in the media's own random sequence.
     media_random_index: usize,
+    /// `crand`'s generator, from 0 in every block (so images do not depend
+    /// on which thread rendered a block).
+    crand_state: u32,
     /// Lists of finished media integrations, for the next ones.
     media_buffers: Vec<media::MediaBuffers>,
     /// Lists for the media of interiors, kept between rays.
@@ -223,6 +226,7 @@ impl<'a> Tracer<'a> {
             depth: 0,
             shadow_cache: vec![[None; 2]; scene.lights.len()],
             media_random_index: 0,
+            crand_state: 0,
             media_buffers: Vec::new(),
             atmosphere: prepared.atmosphere.iter().collect(),
             warp_lists: Vec::new(),

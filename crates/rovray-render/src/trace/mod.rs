@@ -4,6 +4,7 @@
 //! limits. Colours are `f32` throughout, like POV-Ray's.
 
 mod atmosphere;
+mod dispersion;
 mod lighting;
 pub mod media;
 
@@ -141,6 +142,9 @@ pub struct Tracer<'a> {
     shadow_cache: Vec<[Option<u32>; 2]>,
     /// Position in the media's own random sequence.
     media_random_index: usize,
+    /// The spectral band the ray being traced belongs to, inside a
+    /// dispersing refraction.
+    band: Option<dispersion::SpectralBand>,
     /// `crand`'s generator, from 0 in every block (so images do not depend
     /// on which thread rendered a block).
     crand_state: u32,
@@ -227,6 +231,7 @@ impl<'a> Tracer<'a> {
             shadow_cache: vec![[None; 2]; scene.lights.len()],
             media_random_index: 0,
             crand_state: 0,
+            band: None,
             media_buffers: Vec::new(),
             atmosphere: prepared.atmosphere.iter().collect(),
             warp_lists: Vec::new(),
@@ -729,43 +734,102 @@ impl<'a> Tracer<'a> {
         let ior = iors[id].ior as f64;
         let mut next = *stack;
         let mut fade = Rgb::splat(iors[id].old_refraction);
-        let rel = match stack.top() {
+        let disp = iors[id].dispersion as f64;
+        let mut bands = iors[id].dispersion_samples;
+        // Relative index of refraction and dispersion across the surface.
+        let (rel, rel_disp) = match stack.top() {
             None => {
                 next.push(id);
-                atm / ior
+                (atm / ior, 1.0 / disp)
             }
             Some(top) if top == id => {
                 fade *= interior_fade(&iors[id], hit.t);
                 next.pop();
-                ior / next.top().map_or(atm, |t| iors[t].ior as f64)
+                match next.top() {
+                    None => (ior / atm, disp),
+                    Some(t) => {
+                        bands = bands.max(iors[t].dispersion_samples);
+                        (ior / iors[t].ior as f64, disp / iors[t].dispersion as f64)
+                    }
+                }
             }
             Some(_) if stack.contains(id) => {
                 fade *= interior_fade(&iors[id], hit.t);
                 next.remove(id);
-                1.0
+                (1.0, 1.0)
             }
             Some(top) => {
-                let r = iors[top].ior as f64 / ior;
+                let r = (iors[top].ior as f64 / ior, iors[top].dispersion as f64 / disp);
                 next.push(id);
                 r
             }
         };
         self.stats.transmitted += 1;
-        if (rel - 1.0).abs() < 1e-10 {
+        if (rel - 1.0).abs() < 1e-10 && (rel_disp - 1.0).abs() < 1e-10 {
             let through = Ray::new(p, ray.direction);
             return (self.trace(&through, kind, level, weight, &next, true), false, fade);
         }
-        let d = ray.direction;
-        let c = -d.dot(n);
+        let refraction = Refraction {
+            ray,
+            kind,
+            p,
+            n,
+            level,
+            weight,
+            stack,
+            next: &next,
+            irid: &top_finish.irid,
+        };
+        if (rel_disp - 1.0).abs() < 1e-10 {
+            let (c, tir) = self.refract(&refraction, rel);
+            return (c, tir, fade);
+        }
+        if let Some(band) = self.band {
+            let (c, tir) = self.refract(&refraction, band.ior(rel, rel_disp));
+            return (c, tir, fade);
+        }
+        // One refraction per band, weighted by the band's hue; the rays
+        // below stay in their band.
+        let mut sum = Rgb::BLACK;
+        for i in 0..bands {
+            let band = dispersion::SpectralBand::new(i, bands);
+            self.band = Some(band);
+            let (c, _) = self.refract(&refraction, band.ior(rel, rel_disp));
+            let [r, g, b] = band.hue();
+            sum += c.rgb * Rgb::new(r, g, b);
+        }
+        self.band = None;
+        let rgb = sum / bands as f32;
+        (TraceColour { rgb, t: 0.0 }, false, fade)
+    }
+
+    /// A ray refracted by relative index `rel` (Heckbert's method), or the
+    /// reflection when the refraction is total internal reflection.
+    fn refract(&mut self, r: &Refraction, rel: f64) -> (TraceColour, bool) {
+        let d = r.ray.direction;
+        let c = -d.dot(r.n);
         let t = 1.0 + rel * rel * (c * c - 1.0);
         if t < 0.0 {
-            let col = self.reflect(ray, p, n, n, level, weight, stack, &top_finish.irid);
-            return (TraceColour { rgb: col, t: 0.0 }, true, fade);
+            let col = self.reflect(r.ray, r.p, r.n, r.n, r.level, r.weight, r.stack, r.irid);
+            return (TraceColour { rgb: col, t: 0.0 }, true);
         }
-        let dir = d * rel + n * (rel * c - t.sqrt());
-        let refr = Ray::new(p, dir);
-        (self.trace(&refr, kind, level, weight, &next, false), false, fade)
+        let dir = d * rel + r.n * (rel * c - t.sqrt());
+        let refr = Ray::new(r.p, dir);
+        (self.trace(&refr, r.kind, r.level, r.weight, r.next, false), false)
     }
+}
+
+/// What a refraction at one surface point needs besides its index.
+struct Refraction<'r> {
+    ray: &'r Ray,
+    kind: RayKind,
+    p: DVec3,
+    n: DVec3,
+    level: u32,
+    weight: f32,
+    stack: &'r InteriorStack,
+    next: &'r InteriorStack,
+    irid: &'r rovray_scene::Irid,
 }
 
 /// Attenuation of light travelling `t` inside an interior.

@@ -536,18 +536,31 @@ impl Tracer<'_> {
             transparent_seen = true;
             let q = ray.at(hit.t);
             let interior = &prepared.interiors[mat.interior];
-            let cos = if interior.caustics != 0.0 {
-                hit.normal(prepared, q).dot(l).abs()
-            } else {
-                0.0
-            };
             let leaf = &prepared.leaves[hit.leaf as usize];
+            let caustics = (interior.caustics != 0.0).then(|| {
+                // The surface normal (outward, inverse objects flipped),
+                // turned to face the shadow ray's origin, as POV-Ray does.
+                let mut raw = hit.normal(prepared, q);
+                if leaf.inverse {
+                    raw = -raw;
+                }
+                if raw.dot(l) > 0.0 {
+                    raw = -raw;
+                }
+                Caustics {
+                    raw_normal: raw,
+                    light: l,
+                    power: 45.0 * interior.caustics as f64,
+                }
+            });
+            let caustics = caustics.as_ref();
+            let mut warps = Vec::new();
             colour *= match super::mesh_triangle_textures(leaf, &hit, q, false) {
-                Some(super::MeshTextures::One(t)) => texture_filter(prepared, t, q, cos, interior.caustics),
+                Some(super::MeshTextures::One(t)) => texture_filter(prepared, t, q, caustics, &mut warps),
                 Some(super::MeshTextures::Three(list)) => list.iter().fold(Rgb::BLACK, |acc, (t, w)| {
-                    acc + texture_filter(prepared, t, q, cos, interior.caustics) * *w
+                    acc + texture_filter(prepared, t, q, caustics, &mut warps) * *w
                 }),
-                None => texture_filter(prepared, &mat.texture, q, cos, interior.caustics),
+                None => texture_filter(prepared, &mat.texture, q, caustics, &mut warps),
             };
             self.shadow_interior_media(&ray, hit.t, &mut colour, &inside);
             if !colour.is_near_zero(1e-10) && inside.is_hollow(&prepared.interior_hollow) {
@@ -581,38 +594,61 @@ impl Tracer<'_> {
     }
 }
 
+/// An interior's faked caustics at a shadow ray's hit: each layer lets
+/// `1 + |N·L|^power` times the light through, N its perturbed normal.
+struct Caustics {
+    raw_normal: DVec3,
+    light: DVec3,
+    power: f64,
+}
+
 /// How much light a texture lets through at pattern point `q` (the
 /// product over its layers; texture maps blend their entries' filters).
-/// `caustics` brightens the light by the angle `cos` to the surface.
-fn texture_filter(prepared: &PreparedScene, texture: &Texture, q: DVec3, cos: f64, caustics: f32) -> Rgb {
+/// `warps` holds the enclosing texture maps' patterns (for normals).
+fn texture_filter<'t>(
+    prepared: &PreparedScene,
+    texture: &'t Texture,
+    q: DVec3,
+    caustics: Option<&Caustics>,
+    warps: &mut Vec<&'t rovray_scene::Pattern>,
+) -> Rgb {
     let patterns = &prepared.patterns;
     if let Some(map) = &texture.map {
         let entries = &map.entries.entries;
-        if map.average {
+        warps.push(&map.pattern);
+        let filter = if map.average {
             let q = crate::pattern::warp_point(&map.pattern, q);
             let mut sum = Rgb::BLACK;
             let mut total = 0.0f32;
             for (w, t) in entries {
-                sum += texture_filter(prepared, t, q, cos, caustics) * *w;
+                sum += texture_filter(prepared, t, q, caustics, warps) * *w;
                 total += *w;
             }
-            return sum / total;
-        }
-        let (v, q) = crate::pattern::value(patterns, &map.pattern, q);
-        let (prev, cur, f) = pigment::search(&map.entries, v);
-        let c = texture_filter(prepared, &entries[cur].1, q, cos, caustics);
-        if prev == cur {
-            return c;
-        }
-        let c2 = texture_filter(prepared, &entries[prev].1, q, cos, caustics);
-        return c * f + c2 * (1.0 - f);
+            sum / total
+        } else {
+            let (v, q) = crate::pattern::value(patterns, &map.pattern, q);
+            let (prev, cur, f) = pigment::search(&map.entries, v);
+            let c = texture_filter(prepared, &entries[cur].1, q, caustics, warps);
+            if prev == cur {
+                c
+            } else {
+                let c2 = texture_filter(prepared, &entries[prev].1, q, caustics, warps);
+                c * f + c2 * (1.0 - f)
+            }
+        };
+        warps.pop();
+        return filter;
     }
     let mut colour = Rgb::WHITE;
     for layer in &texture.layers {
         let c = pigment::evaluate(patterns, &layer.pigment, q);
         colour *= c.transmittance();
-        if caustics != 0.0 {
-            colour *= 1.0 + cos.powf(45.0 * caustics as f64) as f32;
+        if let Some(k) = caustics {
+            let n = match &layer.normal {
+                Some(bumps) => crate::normal::perturb_warped(patterns, bumps, q, k.raw_normal, warps),
+                None => k.raw_normal,
+            };
+            colour *= (1.0 + n.dot(k.light).abs().powf(k.power)) as f32;
         }
     }
     colour

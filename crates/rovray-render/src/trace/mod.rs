@@ -592,7 +592,8 @@ impl<'a> Tracer<'a> {
         if trans > settings.adc_bailout {
             let tw = weight * fil.max_abs();
             if let Some(tf) = top_finish {
-                let (col, was_tir, fade) = self.transmit(ray, at.kind, at.hit, p, top_normal, at.level, tw, stack, tf);
+                let (col, was_tir, fade) =
+                    self.transmit(ray, at.kind, at.hit, p, (top_normal, n), at.level, tw, stack, tf);
                 tir = was_tir;
                 if tir {
                     result += fade * col.rgb;
@@ -721,7 +722,7 @@ impl<'a> Tracer<'a> {
         kind: RayKind,
         hit: &Hit,
         p: DVec3,
-        n: DVec3,
+        (n, raw): (DVec3, DVec3),
         level: u32,
         weight: f32,
         stack: &InteriorStack,
@@ -774,6 +775,7 @@ impl<'a> Tracer<'a> {
             kind,
             p,
             n,
+            raw,
             level,
             weight,
             stack,
@@ -810,7 +812,7 @@ impl<'a> Tracer<'a> {
         let c = -d.dot(r.n);
         let t = 1.0 + rel * rel * (c * c - 1.0);
         if t < 0.0 {
-            let col = self.reflect(r.ray, r.p, r.n, r.n, r.level, r.weight, r.stack, r.irid);
+            let col = self.reflect(r.ray, r.p, r.n, r.raw, r.level, r.weight, r.stack, r.irid);
             return (TraceColour { rgb: col, t: 0.0 }, true);
         }
         let dir = d * rel + r.n * (rel * c - t.sqrt());
@@ -824,7 +826,11 @@ struct Refraction<'r> {
     ray: &'r Ray,
     kind: RayKind,
     p: DVec3,
+    /// The (perturbed) normal facing the ray.
     n: DVec3,
+    /// The unperturbed normal facing the ray (total internal reflection
+    /// is kept on its side of the surface).
+    raw: DVec3,
     level: u32,
     weight: f32,
     stack: &'r InteriorStack,

@@ -343,7 +343,7 @@ pub fn closest_item_hit(
                 return limit;
             }
         }
-        if let Some((lo, hi)) = it.crop {
+        if let Some(&(lo, hi)) = it.crop.as_deref() {
             if !crosses_box(&box_ray, lo, hi, limit) {
                 return limit;
             }

@@ -97,7 +97,7 @@ pub struct Item {
     /// A box rays must cross to reach the object: what remains of a
     /// `bounded_by` POV-Ray removed as unnecessary (its box crops the
     /// object, as POV-Ray's bounding box test does).
-    pub crop: Option<Aabb>,
+    pub crop: Option<Box<Aabb>>,
     /// The crop only applies when POV-Ray uses its bounding hierarchy
     /// (spheres, boxes, planes and polys skip their own box test).
     crop_needs_bvh: bool,
@@ -200,7 +200,7 @@ impl Builder {
                 if !c.clip.is_empty() {
                     return None;
                 }
-                let (prim, transform) = Primitive::from_shape(&c.shape, c.transform.as_ref(), &self.patterns)?;
+                let (prim, transform) = Primitive::from_shape(&c.shape, c.transform.as_deref(), &self.patterns)?;
                 let inverted = c.flags.inverse && !matches!(prim, Primitive::Quadric(_));
                 Some(crate::shapes::ClipTest {
                     prim,
@@ -247,7 +247,7 @@ impl Builder {
             }
             Shape::Light(_) => None,
             shape => {
-                let (mut prim, transform) = Primitive::from_shape(shape, o.transform.as_ref(), &self.patterns)?;
+                let (mut prim, transform) = Primitive::from_shape(shape, o.transform.as_deref(), &self.patterns)?;
                 if self.csg_depth > 0 {
                     prim.set_in_csg();
                 }
@@ -321,7 +321,7 @@ impl Builder {
                 items.push(Item {
                     node,
                     bounds,
-                    crop,
+                    crop: crop.map(Box::new),
                     crop_needs_bvh: skips_own_box_test(o),
                     interior,
                 });

@@ -320,8 +320,9 @@ pub enum TransformOp {
 pub struct Object {
     /// Geometry.
     pub shape: Shape,
-    /// Local → world transformation for shapes that could not absorb one.
-    pub transform: Option<Transform>,
+    /// Local → world transformation for shapes that could not absorb one
+    /// (boxed: most objects have none, and big scenes have many objects).
+    pub transform: Option<Box<Transform>>,
     /// Outside texture (None: inherited from the parent, then the default).
     pub texture: Option<Arc<Texture>>,
     /// Texture seen from inside.
@@ -410,10 +411,10 @@ impl Object {
     }
 
     fn compose(&mut self, t: &Transform) {
-        self.transform = Some(match &self.transform {
+        self.transform = Some(Box::new(match &self.transform {
             Some(old) => old.then(t),
             None => *t,
-        });
+        }));
     }
 
     fn apply_geometry(&mut self, op: TransformOp, t: &Transform) {
@@ -426,7 +427,7 @@ impl Object {
                     *centre *= v.x;
                     *radius *= v.x.abs();
                 }
-                _ => self.transform = Some(*t),
+                _ => self.transform = Some(Box::new(*t)),
             },
             Shape::Box { min, max } if !has_transform => match op {
                 TransformOp::Translate(v) => {
@@ -439,7 +440,7 @@ impl Object {
                     *min = a.min(b);
                     *max = a.max(b);
                 }
-                _ => self.transform = Some(*t),
+                _ => self.transform = Some(Box::new(*t)),
             },
             Shape::Plane { normal, distance } => {
                 let p = t.point(*normal * *distance);

@@ -604,7 +604,7 @@ impl Parser {
         let obj = match polygon_frame(&pts) {
             Some((frame, points)) => {
                 let mut o = Object::new(Shape::Polygon { points }, kw.span);
-                o.transform = Some(frame);
+                o.transform = Some(Box::new(frame));
                 o
             }
             // Degenerate or not planar: kept, never hit.

@@ -46,7 +46,7 @@ impl Parser {
             else {
                 return self.err(t.span, "mesh_camera objects must be meshes.");
             };
-            meshes.push((data, transform));
+            meshes.push((data, transform.map(|t| *t)));
         }
         if meshes.is_empty() {
             return self.err(kw.span, "mesh_camera requires at least one mesh to be specified.");

@@ -180,7 +180,7 @@ mod tests {
         assert!(children.iter().all(|c| matches!(c.shape, Shape::Glyph { .. })));
         // V sits at 0.557 (pen 0.744, kerning −0.187), turned by 0.001° about
         // x, y and z, then moved by the user's translate.
-        let t = children[1].transform.unwrap();
+        let t = children[1].transform.as_deref().copied().unwrap();
         let origin = t.point(DVec3::ZERO);
         assert!((origin - DVec3::new(1.557, 0.0, 0.0)).length() < 1e-4);
         assert!(origin.y != 0.0 && origin.z != 0.0);

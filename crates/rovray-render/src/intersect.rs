@@ -83,6 +83,23 @@ pub fn inside(scene: &PreparedScene, node: &Node, p: DVec3) -> bool {
     }
 }
 
+/// Whether `p` is inside each child of a CSG node but child `skip`, in
+/// order, lazily (a point outside a child's bounds is outside a boxed child).
+fn inside_others<'n>(
+    scene: &'n PreparedScene,
+    (children, bounds, boxed): (&'n [Node], &'n [Option<Aabb>], &'n [bool]),
+    skip: usize,
+    p: DVec3,
+) -> impl Iterator<Item = bool> + 'n {
+    children
+        .iter()
+        .zip(bounds)
+        .zip(boxed)
+        .enumerate()
+        .filter(move |&(j, _)| j != skip)
+        .map(move |(_, ((c, b), &boxed))| (!boxed || contains(b, p)) && inside(scene, c, p))
+}
+
 /// Appends every hit of `node` along `ray` to `out`.
 pub fn all_hits(
     scene: &PreparedScene,
@@ -155,13 +172,7 @@ pub fn all_hits(
                 for r in start..out.len() {
                     let h = out[r];
                     let p = ray.at(h.t);
-                    let mut others = children
-                        .iter()
-                        .zip(bounds)
-                        .zip(boxed)
-                        .enumerate()
-                        .filter(|&(j, _)| j != i)
-                        .map(|(_, ((c, b), &boxed))| (!boxed || contains(b, p)) && inside(scene, c, p));
+                    let mut others = inside_others(scene, (children, bounds, boxed), i, p);
                     let keep = match op {
                         CsgOp::Intersection => others.all(|x| x),
                         _ => !others.any(|x| x),
@@ -242,14 +253,9 @@ fn nearest_hit(
                 let h = hits[k];
                 let p = ray.at(h.t);
                 let owner = lists.owners[k] as usize;
-                let inside_others = children
-                    .iter()
-                    .zip(bounds)
-                    .zip(boxed)
-                    .enumerate()
-                    .filter(|&(j, _)| j != owner)
-                    .all(|(_, ((c, b), &boxed))| (!boxed || contains(b, p)) && inside(scene, c, p));
-                inside_others.then_some(h)
+                inside_others(scene, (children, bounds, boxed), owner, p)
+                    .all(|x| x)
+                    .then_some(h)
             })
         }
         _ => {

@@ -710,3 +710,14 @@ fn isosurface_errors_use_povray_wording() {
         "No matching } in 'contained_by', scale found instead"
     );
 }
+
+#[test]
+fn dispersion_needs_two_samples_as_in_povray() {
+    let out = parse_text(
+        "sphere { 0, 1 interior { dispersion 1.1 dispersion_samples 1 } }",
+        "t.pov",
+        ParseOptions::default(),
+    );
+    let message = out.result.err().map(|d| d.message);
+    assert_eq!(message.as_deref(), Some("Dispersion samples minimum is 2."));
+}

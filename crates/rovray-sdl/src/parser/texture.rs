@@ -964,7 +964,11 @@ impl Parser {
                 TokenKind::Keyword(FadeColor) => i.fade_colour = self.parse_rgb()?,
                 TokenKind::Keyword(Dispersion) => i.dispersion = self.parse_float()? as f32,
                 TokenKind::Keyword(DispersionSamples) => {
-                    i.dispersion_samples = (self.parse_float()? as i64).max(2) as u32
+                    let n = self.parse_float()? as i64;
+                    if n < 2 {
+                        return self.err(t.span, "Dispersion samples minimum is 2.");
+                    }
+                    i.dispersion_samples = n.min(u32::MAX as i64) as u32;
                 }
                 TokenKind::Keyword(Refraction) => i.old_refraction = self.parse_float()? as f32,
                 TokenKind::Keyword(Media) => {

@@ -137,30 +137,25 @@ impl Lathe {
                     if !(0.0..=1.0).contains(&w) {
                         continue;
                     }
-                    if d.y.abs() > 1e-10 {
-                        let k = e.at(1, w) - p.y;
-                        let depth = k / dylen;
+                    // A hit at world depth `depth`, `k` along the local ray.
+                    let mut push = |depth: f64, k: f64, best: &mut f64| {
                         if depth > MIN_DEPTH && depth < MAX_DISTANCE {
                             out.push(PrimHit {
                                 t: depth,
                                 kind: j as u32,
                                 param: w,
                             });
-                            best = f64::min(best, k / d.y);
+                            *best = f64::min(*best, k);
                         }
+                    };
+                    if d.y.abs() > 1e-10 {
+                        let k = e.at(1, w) - p.y;
+                        push(k / dylen, k / d.y, &mut best);
                     } else {
                         let r = e.at(0, w);
                         let ks = solve_polynomial(2, &[rr, 2.0 * m, p.x * p.x + p.z * p.z - r * r], false, 0.0);
                         for &k in ks.iter().rev() {
-                            let depth = k / len;
-                            if depth > MIN_DEPTH && depth < MAX_DISTANCE {
-                                out.push(PrimHit {
-                                    t: depth,
-                                    kind: j as u32,
-                                    param: w,
-                                });
-                                best = f64::min(best, k);
-                            }
+                            push(k / len, k, &mut best);
                         }
                     }
                 }

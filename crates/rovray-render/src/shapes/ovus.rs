@@ -118,18 +118,8 @@ impl Ovus {
         }
         // The connection: the spindle torus's quartic, keeping the lemon.
         let q = p - DVec3::new(0.0, self.vertical, 0.0);
-        let r2 = self.horizontal * self.horizontal;
         let s2 = self.connecting * self.connecting;
-        let (py2, dy2, pdy2) = (q.y * q.y, d.y * d.y, q.y * d.y);
-        let k1 = q.x * q.x + q.z * q.z + py2 - r2 - s2;
-        let k2 = q.x * d.x + q.z * d.z + pdy2;
-        let c = [
-            1.0,
-            4.0 * k2,
-            2.0 * (k1 + 2.0 * (k2 * k2 + r2 * dy2)),
-            4.0 * (k2 * k1 + 2.0 * r2 * pdy2),
-            k1 * k1 + 4.0 * r2 * (py2 - s2),
-        ];
+        let c = super::torus::quartic(q, d, self.horizontal * self.horizontal, s2);
         let roots = solve_polynomial(4, &c, self.sturm, ROOT_TOLERANCE);
         let mut kept = 0;
         for &root in roots.iter().rev() {

@@ -21,6 +21,24 @@ pub struct Torus {
     pub sturm: bool,
 }
 
+/// The quartic in the distance along the unit ray `(p, d)` whose roots are
+/// its hits with the torus of squared radii `r2` (major) and `s2` (minor)
+/// about y (POV-Ray's coefficients; the ovus's connection uses them too).
+pub fn quartic(p: DVec3, d: DVec3, r2: f64, s2: f64) -> [f64; 5] {
+    let py2 = p.y * p.y;
+    let dy2 = d.y * d.y;
+    let pdy2 = p.y * d.y;
+    let k1 = p.x * p.x + p.z * p.z + py2 - r2 - s2;
+    let k2 = p.x * d.x + p.z * d.z + pdy2;
+    [
+        1.0,
+        4.0 * k2,
+        2.0 * (k1 + 2.0 * (k2 * k2 + r2 * dy2)),
+        4.0 * (k2 * k1 + (2.0 * r2) * pdy2),
+        k1 * k1 + (4.0 * r2) * (py2 - s2),
+    ]
+}
+
 impl Torus {
     /// Whether the ray meets the thick cylinder around the torus.
     fn thick_cylinder(&self, p: DVec3, d: DVec3) -> bool {
@@ -82,20 +100,7 @@ impl Torus {
         } else {
             0.0
         };
-        let r2 = big * big;
-        let s2 = small * small;
-        let py2 = p.y * p.y;
-        let dy2 = d.y * d.y;
-        let pdy2 = p.y * d.y;
-        let k1 = p.x * p.x + p.z * p.z + py2 - r2 - s2;
-        let k2 = p.x * d.x + p.z * d.z + pdy2;
-        let c = [
-            1.0,
-            4.0 * k2,
-            2.0 * (k1 + 2.0 * (k2 * k2 + r2 * dy2)),
-            4.0 * (k2 * k1 + (2.0 * r2) * pdy2),
-            k1 * k1 + (4.0 * r2) * (py2 - s2),
-        ];
+        let c = quartic(p, d, big * big, small * small);
         let roots = solve_polynomial(4, &c, self.sturm, ROOT_TOLERANCE);
         for &root in roots.iter().rev() {
             let depth = (root + closer) / len;

@@ -27,6 +27,7 @@ mod properties;
 mod ray;
 mod services;
 mod shapes;
+mod tiling;
 mod trace;
 mod warps;
 

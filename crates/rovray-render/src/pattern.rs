@@ -236,6 +236,10 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
             }
         }
         PatternKind::Hexagon => hexagon(p),
+        PatternKind::Square => square(p),
+        PatternKind::Triangular => triangular(p),
+        PatternKind::Cubic => cubic(p),
+        PatternKind::Tiling(n) => crate::tiling::value(*n, p.x, p.z),
         PatternKind::Brick { size, mortar } => brick(p, *size, *mortar),
         PatternKind::Gradient(g) => {
             let s = p.dot(*g);
@@ -393,6 +397,71 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
 pub fn quilt_cubic(t: f64, c0: f64, c1: f64) -> f64 {
     let it = 1.0 - t;
     (t * t * t + 3.0 * t * it * it * c0 + 3.0 * t * t * it * c1) * 1.154700538
+}
+
+/// `square`: the parities of the unit cell's x and z.
+fn square(p: DVec3) -> f64 {
+    let odd = |v: f64| (v.floor() as i64) & 1 == 1;
+    match (odd(p.x), odd(p.z)) {
+        (false, false) => 0.0,
+        (false, true) => 1.0,
+        (true, true) => 2.0,
+        (true, false) => 3.0,
+    }
+}
+
+/// `triangular`: six colours around each vertex of a unit triangle grid.
+fn triangular(p: DVec3) -> f64 {
+    const SQRT3: f64 = 1.7320508075688772;
+    let xs = p.x - 3.0 * (p.x / 3.0).floor();
+    let mut zs = p.z - SQRT3 * (p.z / SQRT3).floor();
+    // Three unit columns, each with a lower half and a mirrored upper half.
+    let column = xs.floor();
+    let u = xs - column;
+    let upper = zs >= SQRT3 / 2.0;
+    if upper {
+        zs = SQRT3 - zs;
+    }
+    let rest = 1.0 - u;
+    let corner = if u != 0.0 && rest != 0.0 {
+        match ((zs / u) < SQRT3, (zs / rest) < SQRT3) {
+            (true, true) => 0.0,
+            (false, true) => 1.0,
+            (true, false) => 3.0,
+            (false, false) => 0.0,
+        }
+    } else {
+        1.0
+    };
+    let shift = 2.0 * column;
+    let v = if (corner as i32) & 1 == 1 {
+        (corner + shift) % 6.0
+    } else {
+        (6.0 + corner - shift) % 6.0
+    };
+    if upper {
+        5.0 - v
+    } else {
+        v
+    }
+}
+
+/// `cubic`: which of the six axis pyramids holds the point.
+fn cubic(p: DVec3) -> f64 {
+    let a = p.abs();
+    if p.x >= 0.0 && p.x >= a.y && p.x >= a.z {
+        0.0
+    } else if p.y >= 0.0 && p.y >= a.x && p.y >= a.z {
+        1.0
+    } else if p.z >= 0.0 && p.z >= a.x && p.z >= a.y {
+        2.0
+    } else if p.x < 0.0 && p.x <= -a.y && p.x <= -a.z {
+        3.0
+    } else if p.y < 0.0 && p.y <= -a.x && p.y <= -a.z {
+        4.0
+    } else {
+        5.0
+    }
 }
 
 fn hexagon(p: DVec3) -> f64 {

@@ -69,6 +69,17 @@ pub enum PatternKind {
     Checker,
     /// `hexagon`: 0, 1, 2 on a hexagonal tiling of the xz plane.
     Hexagon,
+    /// `square`: 0 to 3 on unit squares of the xz plane, four colours so no
+    /// two neighbours match.
+    Square,
+    /// `triangular`: 0 to 5 on equilateral triangles of the xz plane.
+    Triangular,
+    /// `cubic`: 0 to 5 on the six pyramids around the axes (+x, +y, +z, −x,
+    /// −y, −z).
+    Cubic,
+    /// `tiling n`: one of the 27 tilings of the xz plane, its value rising
+    /// from each tile kind's centre to its edge.
+    Tiling(i32),
     /// `brick`: 0 for mortar, 1 for brick.
     Brick {
         /// Brick size.
@@ -148,7 +159,12 @@ impl PatternKind {
     pub fn is_discrete(&self) -> bool {
         matches!(
             self,
-            PatternKind::Checker | PatternKind::Hexagon | PatternKind::Brick { .. }
+            PatternKind::Checker
+                | PatternKind::Hexagon
+                | PatternKind::Square
+                | PatternKind::Triangular
+                | PatternKind::Cubic
+                | PatternKind::Brick { .. }
         )
     }
 

@@ -325,7 +325,7 @@ fn runaway_recursion_is_an_error_not_a_crash() {
 #[test]
 fn unsupported_features_are_named_not_syntax_errors() {
     let out = parse_text(
-        "sphere { 0, 1 pigment { tiling 1 } } sphere { 0, 1 }",
+        "sphere { 0, 1 pigment { pavement } } sphere { 0, 1 }",
         "t.pov",
         ParseOptions::default(),
     );
@@ -333,7 +333,7 @@ fn unsupported_features_are_named_not_syntax_errors() {
     assert_eq!(scene.objects.len(), 1);
     assert_eq!(out.unsupported.len(), 1);
     assert_eq!(out.unsupported[0].kind, Kind::Unsupported);
-    assert_eq!(out.unsupported[0].message, "the tiling pattern is not supported yet");
+    assert_eq!(out.unsupported[0].message, "the pavement pattern is not supported yet");
 }
 
 #[test]
@@ -422,7 +422,7 @@ fn unsupported_declarations_only_count_when_used() {
     assert!(out.result.is_ok());
     assert!(out.unsupported.is_empty());
     let out = parse_text(
-        "#declare N = pigment { tiling 1 } sphere { 0, 1 pigment { N } }",
+        "#declare N = pigment { pavement } sphere { 0, 1 pigment { N } }",
         "t.pov",
         ParseOptions::default(),
     );
@@ -542,7 +542,7 @@ fn local_binds_where_the_directive_starts_not_inside_the_called_macro() {
 #[test]
 fn unsupported_values_in_arrays_are_reported_as_unsupported() {
     let out = parse_text(
-        "#declare A = array[1] #declare A[0] = pigment { tiling 1 } sphere { 0, 1 pigment { A[0] } }",
+        "#declare A = array[1] #declare A[0] = pigment { pavement } sphere { 0, 1 pigment { A[0] } }",
         "t.pov",
         ParseOptions::default(),
     );

@@ -113,6 +113,10 @@ impl Parser {
         Ok(match k {
             Checker => PatternKind::Checker,
             Hexagon => PatternKind::Hexagon,
+            Square => PatternKind::Square,
+            Triangular => PatternKind::Triangular,
+            Cubic => PatternKind::Cubic,
+            Tiling => PatternKind::Tiling(self.parse_float()? as i32),
             Brick => PatternKind::Brick {
                 size: DVec3::new(8.0, 3.0, 4.5),
                 mortar: 0.5,

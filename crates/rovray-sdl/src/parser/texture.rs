@@ -73,6 +73,15 @@ fn default_colour_map(kind: &PatternKind) -> BlendMap<Rgbft> {
             (1.0, c(0.0, 1.0, 0.0)),
             (2.0, c(1.0, 0.0, 0.0)),
         ],
+        // POV-Ray gives all three the cubic pattern's six colours.
+        PatternKind::Square | PatternKind::Triangular | PatternKind::Cubic => vec![
+            (0.0, c(1.0, 0.0, 0.0)),
+            (1.0, c(0.0, 1.0, 0.0)),
+            (2.0, c(0.0, 0.0, 1.0)),
+            (3.0, c(1.0, 1.0, 0.0)),
+            (4.0, c(0.0, 1.0, 1.0)),
+            (5.0, c(1.0, 0.0, 1.0)),
+        ],
         PatternKind::Brick { .. } => vec![(0.0, c(0.5, 0.5, 0.5)), (1.0, c(0.6, 0.15, 0.15))],
         PatternKind::Bozo => vec![
             (0.4, c(1.0, 1.0, 1.0)),
@@ -130,6 +139,8 @@ fn list_size(kind: &PatternKind) -> usize {
     match kind {
         PatternKind::Checker | PatternKind::Brick { .. } => 2,
         PatternKind::Hexagon => 3,
+        PatternKind::Square => 4,
+        PatternKind::Triangular | PatternKind::Cubic => 6,
         _ => 0,
     }
 }

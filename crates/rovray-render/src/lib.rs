@@ -16,6 +16,7 @@ mod jitter;
 mod mesh_camera;
 mod noise;
 mod normal;
+mod object_pattern;
 pub mod output;
 mod pattern;
 mod pigment;
@@ -131,6 +132,7 @@ pub fn render_resumable(
     progress: &(dyn Fn(usize, usize) + Sync),
     control: &RenderControl,
 ) -> Result<Rendered, Interrupted> {
+    normal::start_render();
     let prepared = PreparedScene::new(scene);
     let (w, h) = (opts.width, opts.height);
     let bx = w.div_ceil(BLOCK);

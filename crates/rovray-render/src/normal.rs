@@ -83,6 +83,7 @@ pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVe
                 np += d * (k / (count * len));
             }
         }
+        PatternKind::Facets(f) => np = facets(f, q, np),
         PatternKind::Quilted(c0, c1) => {
             let frac = |c: f64| {
                 let f = if c >= 0.0 { c.floor() } else { -(-c).floor() - 1.0 };
@@ -103,6 +104,101 @@ pub fn perturb(ctx: &PatternContext, normal: &Normal, p: DVec3, n: DVec3) -> DVe
         }
     }
     unwarp(pattern, np)
+}
+
+/// The random points of the cells around the last cell `facets` looked
+/// at on this thread, with that cell's hash: POV-Ray keeps them from one
+/// evaluation to the next and refills them only when the hash changes, so
+/// a cell whose hash equals the previous cell's reuses its points. The
+/// cache is kept the same way so that those pixels match too.
+struct FacetsCells {
+    /// The render they belong to (see [`start_render`]).
+    render: usize,
+    hash: usize,
+    points: [DVec3; 81],
+}
+
+thread_local! {
+    static FACETS_CELLS: std::cell::RefCell<FacetsCells> = const {
+        std::cell::RefCell::new(FacetsCells {
+            render: 0,
+            hash: usize::MAX,
+            points: [DVec3::ZERO; 81],
+        })
+    };
+}
+
+/// Counts renders, so each starts with empty `facets` caches, as each
+/// POV-Ray render starts with fresh thread data.
+static RENDERS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(1);
+
+/// Marks the start of a render: caches of earlier renders are not reused.
+pub fn start_render() {
+    RENDERS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+}
+
+/// `facets`: the (pattern-space) normal, or with `coords` the point,
+/// scaled by 1/size, snaps to the nearest of one random point per unit cell
+/// (the cell and its neighbours up to a knight's move away). Without
+/// `coords` that point is the new normal; with it, the point's noise
+/// gradient, made perpendicular to the normal, tilts the normal.
+fn facets(f: &rovray_scene::Facets, q: DVec3, n: DVec3) -> DVec3 {
+    const EPSILON: f64 = 1e-10;
+    let n = n.normalize();
+    let scale = if f.size < 1e-6 { 1e6 } else { 1.0 / f.size };
+    let t = if f.coords != 0.0 { q } else { n } * scale;
+    let u = crate::noise::random_table();
+    let pick = |s: DVec3| {
+        let cell = (s - DVec3::splat(EPSILON)).floor();
+        let h = crate::noise::hash3d(cell.x as i64, cell.y as i64, cell.z as i64);
+        let p = cell + DVec3::new(u[h % u.len()], u[(h + 1) % u.len()], u[(h + 2) % u.len()]);
+        (h, p)
+    };
+    let distance = |d: DVec3| {
+        if f.metric == 2.0 {
+            d.length_squared()
+        } else if f.metric == 1.0 {
+            // POV-Ray sums the signed components here.
+            d.x + d.y + d.z
+        } else {
+            d.x.abs().powf(f.metric) + d.y.abs().powf(f.metric) + d.z.abs().powf(f.metric)
+        }
+    };
+    let nearest = FACETS_CELLS.with(|cells| {
+        let mut cells = cells.borrow_mut();
+        let hash = pick(t).0;
+        let render = RENDERS.load(std::sync::atomic::Ordering::Relaxed);
+        if hash != cells.hash || render != cells.render {
+            cells.render = render;
+            let mut i = 0;
+            for ax in -2..=2 {
+                for ay in -2..=2 {
+                    for az in -2..=2 {
+                        let far = [ax, ay, az].iter().filter(|a: &&i32| a.abs() == 2).count();
+                        if far <= 1 {
+                            cells.points[i] = pick(t + DVec3::new(ax as f64, ay as f64, az as f64)).1;
+                            i += 1;
+                        }
+                    }
+                }
+            }
+            cells.hash = hash;
+        }
+        let mut best = (distance(cells.points[0] - t), cells.points[0]);
+        for &c in &cells.points[1..] {
+            let d = distance(c - t);
+            if d < best.0 {
+                best = (d, c);
+            }
+        }
+        best.1
+    });
+    if f.coords == 0.0 {
+        return nearest;
+    }
+    let pert = dnoise(nearest);
+    let along = n * pert.dot(n);
+    n + (pert - along) * f.coords
 }
 
 /// The normal carried back from pattern space and normalised.

@@ -144,10 +144,20 @@ pub fn value(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> (f32, DVec3) 
     (shape(pattern, raw(ctx, pattern, q)), q)
 }
 
+/// The surface being shaded, as patterns that depend on it see it.
+#[derive(Clone, Copy, Debug)]
+pub struct Surface {
+    /// The normal (perturbed, facing the viewer), for `slope` and `aoi`.
+    pub normal: DVec3,
+    /// The world point, for `slope`'s `point_at`.
+    pub point: DVec3,
+    /// The direction of the ray that hit it, for `aoi`.
+    pub direction: DVec3,
+}
+
 thread_local! {
-    /// The shaded surface's normal (perturbed, facing the viewer) and world
-    /// point, for `slope`; None outside surface shading.
-    static SURFACE: Cell<Option<(DVec3, DVec3)>> = const { Cell::new(None) };
+    /// The shaded surface; None outside surface shading.
+    static SURFACE: Cell<Option<Surface>> = const { Cell::new(None) };
 }
 
 thread_local! {
@@ -169,15 +179,16 @@ pub fn uv_point() -> DVec3 {
     DVec3::new(u, v, 0.0)
 }
 
-/// Sets (or clears) the surface that `slope` patterns read while a layer's
-/// pigment is evaluated, as POV-Ray hands patterns the intersection.
-pub fn set_surface(surface: Option<(DVec3, DVec3)>) {
+/// Sets (or clears) the surface that `slope` and `aoi` patterns read while
+/// a layer's pigment is evaluated, as POV-Ray hands patterns the
+/// intersection and the ray.
+pub fn set_surface(surface: Option<Surface>) {
     SURFACE.with(|s| s.set(surface));
 }
 
 /// `slope`: 0 without a surface.
 fn slope(sl: &rovray_scene::Slope, p: DVec3) -> f64 {
-    let Some((n, point)) = SURFACE.with(|s| s.get()) else {
+    let Some(Surface { normal: n, point, .. }) = SURFACE.with(|s| s.get()) else {
         return 0.0;
     };
     let wrap = |v: f64| if v < 0.0 { 1.0 + v % 1.0 } else { v % 1.0 };
@@ -222,7 +233,7 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
         }
         PatternKind::ImagePattern(m) => crate::image_map::pattern_value(m, p),
         PatternKind::ImageMap(m) => crate::image_map::pattern_value(m, p),
-        PatternKind::BumpMap(_) => 0.0,
+        PatternKind::BumpMap(_) | PatternKind::Facets(_) => 0.0,
         PatternKind::PigmentPattern(pigment) => {
             let c = crate::pigment::evaluate(ctx, pigment, p);
             (0.297 * c.r as f64 + 0.589 * c.g as f64 + 0.114 * c.b as f64) as f32 as f64
@@ -389,6 +400,20 @@ pub fn raw(ctx: &PatternContext, pattern: &Pattern, p: DVec3) -> f64 {
         }
         PatternKind::Fractal(f) => crate::fractal::value(f, p.x, p.y),
         PatternKind::Slope(sl) => slope(sl, p),
+        PatternKind::Aoi => match SURFACE.with(|s| s.get()) {
+            Some(s) => {
+                let cos = s.normal.normalize_or_zero().dot(s.direction.normalize_or_zero());
+                cos.clamp(-1.0, 1.0).acos() / std::f64::consts::PI
+            }
+            None => 0.0,
+        },
+        PatternKind::Object(o) => {
+            if crate::object_pattern::contains(o, p) {
+                1.0
+            } else {
+                0.0
+            }
+        }
         PatternKind::DensityFile(g) => density(g, p),
     }
 }

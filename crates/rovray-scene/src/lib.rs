@@ -44,8 +44,8 @@ pub use object::{
 };
 pub use patch::{BicubicPatch, JuliaAlgebra, JuliaFractal, JuliaFunction};
 pub use pattern::{
-    BlackHole, BlendMap, Crackle, DensityGrid, Fractal, FractalKind, MappingWarp, Pattern, PatternKind, Slope,
-    Turbulence, Warp, Wave,
+    BlackHole, BlendMap, Crackle, DensityGrid, Facets, Fractal, FractalKind, MappingWarp, ObjectPattern, Pattern,
+    PatternKind, Slope, Turbulence, Warp, Wave,
 };
 pub use scene::Scene;
 pub use services::RenderServices;

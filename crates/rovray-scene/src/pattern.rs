@@ -148,6 +148,14 @@ pub enum PatternKind {
     /// `slope`: the surface normal's angle to a direction, optionally
     /// mixed with the altitude along another.
     Slope(Box<Slope>),
+    /// `facets` (normals only): the normal replaced by the nearest of a
+    /// field of random points around it, giving flat facets.
+    Facets(Facets),
+    /// `aoi`: the angle between the surface normal and the ray, 0 to 1
+    /// for 0° to 180°.
+    Aoi,
+    /// `object { … }`: 1 inside the object, 0 outside.
+    Object(std::sync::Arc<ObjectPattern>),
     /// `spiral1 n`.
     Spiral1(i32),
     /// `spiral2 n`.
@@ -164,6 +172,7 @@ impl PatternKind {
                 | PatternKind::Square
                 | PatternKind::Triangular
                 | PatternKind::Cubic
+                | PatternKind::Object(_)
                 | PatternKind::Brick { .. }
         )
     }
@@ -182,6 +191,60 @@ impl PatternKind {
     /// displacing the point with it.
     pub fn uses_turbulence_internally(&self) -> bool {
         matches!(self, PatternKind::Marble | PatternKind::Wood)
+    }
+}
+
+/// `facets` settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Facets {
+    /// `size`: the facets' size (0.1).
+    pub size: f64,
+    /// `coords`: 0 facets the normal's direction; otherwise the surface
+    /// point is faceted and this scales the perturbation.
+    pub coords: f64,
+    /// `metric`: the distance exponent (2).
+    pub metric: f64,
+}
+
+impl Default for Facets {
+    fn default() -> Self {
+        Facets {
+            size: 0.1,
+            coords: 0.0,
+            metric: 2.0,
+        }
+    }
+}
+
+/// The `object` pattern's object, with the renderer's prepared form of it,
+/// made on first use and shared by every thread afterwards.
+#[derive(Clone)]
+pub struct ObjectPattern {
+    /// The object, in pattern space.
+    pub object: crate::Object,
+    /// The renderer's own form of the object (its type is the renderer's).
+    pub prepared: std::sync::OnceLock<std::sync::Arc<dyn std::any::Any + Send + Sync>>,
+}
+
+impl ObjectPattern {
+    /// The pattern for `object`, not yet prepared.
+    pub fn new(object: crate::Object) -> Self {
+        ObjectPattern {
+            object,
+            prepared: std::sync::OnceLock::new(),
+        }
+    }
+}
+
+impl std::fmt::Debug for ObjectPattern {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ObjectPattern").field("object", &self.object).finish()
+    }
+}
+
+impl PartialEq for ObjectPattern {
+    fn eq(&self, other: &Self) -> bool {
+        self.object == other.object
     }
 }
 

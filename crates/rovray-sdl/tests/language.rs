@@ -721,3 +721,24 @@ fn dispersion_needs_two_samples_as_in_povray() {
     let message = out.result.err().map(|d| d.message);
     assert_eq!(message.as_deref(), Some("Dispersion samples minimum is 2."));
 }
+
+#[test]
+fn facets_is_a_normal_only_pattern() {
+    assert_eq!(
+        error("sphere { 0, 1 pigment { facets } }"),
+        "Keyword 'facets' can only be used in a normal statement."
+    );
+    assert_eq!(
+        error("sphere { 0, 1 pigment { bozo size 2 } }"),
+        "Keyword 'size' can only be used in a facets statement."
+    );
+    debug("sphere { 0, 1 normal { facets size 0.2 coords 0.5 metric <3, 0, 0> } }");
+}
+
+#[test]
+fn object_pattern_takes_its_items_inside_its_braces() {
+    debug("#declare O = sphere { 0, 1 } plane { y, 0 pigment { object { O rgb 1, rgb 0 } scale 2 } }");
+    debug("plane { y, 0 normal { object { box { -1, 1 } normal { bumps }, normal { dents } } } }");
+    debug("#declare O = torus { 1, 0.2 } plane { y, 0 texture { object { O texture { pigment { rgb 1 } } } } }");
+    assert!(error("plane { y, 0 pigment { object { rgb 1 } } }").contains("object"));
+}

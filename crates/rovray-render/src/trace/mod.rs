@@ -476,7 +476,11 @@ impl<'a> Tracer<'a> {
                 t: sum.t / total,
             }
         } else {
-            crate::pattern::set_surface(Some((at.normal, at.point)));
+            crate::pattern::set_surface(Some(crate::pattern::Surface {
+                normal: at.normal,
+                point: at.point,
+                direction: at.ray.direction,
+            }));
             let (v, q) = crate::pattern::value(patterns, &map.pattern, q);
             crate::pattern::set_surface(None);
             let (prev, cur, f) = pigment::search(&map.entries, v);
@@ -538,7 +542,11 @@ impl<'a> Tracer<'a> {
                 top_normal = nl;
             }
             let cos_i = -d.dot(nl);
-            crate::pattern::set_surface(Some((surface_normal, p)));
+            crate::pattern::set_surface(Some(crate::pattern::Surface {
+                normal: surface_normal,
+                point: p,
+                direction: d,
+            }));
             let c = pigment::evaluate(&prepared.patterns, &layer.pigment, q);
             crate::pattern::set_surface(None);
             let f = &layer.finish;

@@ -307,6 +307,8 @@ impl Parser {
             Some(k) if super::pattern::is_pattern_keyword(k) => self.pattern_head(t)?,
             _ => return self.expected("'pattern'", t),
         };
+        self.only_in_normals(&kind, t)?;
+        self.end_pattern_head(&kind)?;
         let mut p = Pattern::new(kind);
         loop {
             let t = self.next()?;

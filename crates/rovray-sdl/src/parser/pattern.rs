@@ -97,6 +97,8 @@ pub(super) fn is_pattern_modifier(k: Keyword) -> bool {
             | Solid
             | Control0
             | Control1
+            | Size
+            | Coords
             | Exponent
             | Interior
             | Exterior
@@ -117,6 +119,18 @@ impl Parser {
             Triangular => PatternKind::Triangular,
             Cubic => PatternKind::Cubic,
             Tiling => PatternKind::Tiling(self.parse_float()? as i32),
+            Aoi => PatternKind::Aoi,
+            Facets => PatternKind::Facets(rovray_scene::Facets::default()),
+            Object => {
+                // `object { OBJECT items }`: the items and the closing brace
+                // follow; `end_pattern_head` reads the brace.
+                self.expect_open("object")?;
+                let object = match self.object_ident_start()? {
+                    Some(o) => o,
+                    None => self.parse_object()?,
+                };
+                PatternKind::Object(std::sync::Arc::new(rovray_scene::ObjectPattern::new(object)))
+            }
             Brick => PatternKind::Brick {
                 size: DVec3::new(8.0, 3.0, 4.5),
                 mortar: 0.5,
@@ -191,6 +205,24 @@ impl Parser {
         })
     }
 
+    /// The error POV-Ray gives for a normal-only pattern (`facets`) used
+    /// in a pigment, texture or function.
+    pub(super) fn only_in_normals(&mut self, kind: &PatternKind, t: Tok) -> PResult<()> {
+        if matches!(kind, PatternKind::Facets(_)) {
+            return self.err(t.span, "Keyword 'facets' can only be used in a normal statement.");
+        }
+        Ok(())
+    }
+
+    /// Reads what closes a pattern head after its list items: the `}` of
+    /// `object { … }`; nothing for other patterns.
+    pub(super) fn end_pattern_head(&mut self, kind: &PatternKind) -> PResult<()> {
+        if matches!(kind, PatternKind::Object(_)) {
+            self.expect(Punct::RBrace)?;
+        }
+        Ok(())
+    }
+
     /// Applies the pattern modifier `k` (already read) to `p`.
     pub(super) fn pattern_modifier(&mut self, k: Keyword, t: Tok, p: &mut Pattern) -> PResult<()> {
         use Keyword::*;
@@ -242,6 +274,27 @@ impl Parser {
                     *size = self.parse_vector()?;
                 } else {
                     *mortar = self.parse_float()?;
+                }
+            }
+            Metric if matches!(p.kind, PatternKind::Facets(_)) => {
+                // A vector, as for crackle; only its x is used.
+                let metric = self.parse_vector()?.x;
+                if let PatternKind::Facets(f) = &mut p.kind {
+                    f.metric = metric;
+                }
+            }
+            Size | Coords => {
+                let v = self.parse_float()?;
+                let PatternKind::Facets(f) = &mut p.kind else {
+                    return self.err(
+                        t.span,
+                        format!("Keyword '{}' can only be used in a facets statement.", k.as_str()),
+                    );
+                };
+                if k == Size {
+                    f.size = v;
+                } else {
+                    f.coords = v;
                 }
             }
             Form | Metric | Offset | Solid => {
@@ -439,7 +492,8 @@ impl Parser {
     fn crackle_modifier(&mut self, k: Keyword, c: &mut Crackle) -> PResult<()> {
         match k {
             Keyword::Form => c.form = self.parse_vector()?,
-            Keyword::Metric => c.metric = self.parse_float()?,
+            // A vector for backward compatibility; only its x is used.
+            Keyword::Metric => c.metric = self.parse_vector()?.x,
             Keyword::Offset => c.offset = self.parse_float()?,
             _ => c.solid = true,
         }

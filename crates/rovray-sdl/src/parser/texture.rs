@@ -67,7 +67,7 @@ impl PigmentBuilder {
 fn default_colour_map(kind: &PatternKind) -> BlendMap<Rgbft> {
     let c = |r, g, b| Rgbft::new(r, g, b, 0.0, 0.0);
     let entries = match kind {
-        PatternKind::Checker => vec![(0.0, c(0.0, 0.0, 1.0)), (1.0, c(0.0, 1.0, 0.0))],
+        PatternKind::Checker | PatternKind::Object(_) => vec![(0.0, c(0.0, 0.0, 1.0)), (1.0, c(0.0, 1.0, 0.0))],
         PatternKind::Hexagon => vec![
             (0.0, c(0.0, 0.0, 1.0)),
             (1.0, c(0.0, 1.0, 0.0)),
@@ -137,7 +137,7 @@ fn plain_normal() -> Normal {
 /// How many list items a list pattern takes (`checker a, b`).
 fn list_size(kind: &PatternKind) -> usize {
     match kind {
-        PatternKind::Checker | PatternKind::Brick { .. } => 2,
+        PatternKind::Checker | PatternKind::Brick { .. } | PatternKind::Object(_) => 2,
         PatternKind::Hexagon => 3,
         PatternKind::Square => 4,
         PatternKind::Triangular | PatternKind::Cubic => 6,
@@ -195,6 +195,7 @@ impl Parser {
             }
             TokenKind::Keyword(k) if is_pattern_keyword(k) => {
                 let kind = self.pattern_head(t)?;
+                self.only_in_normals(&kind, t)?;
                 let n = list_size(&kind);
                 b = PigmentBuilder::from(Pigment::Solid(Rgbft::default()));
                 b.pattern = Some(Pattern::new(kind));
@@ -204,6 +205,9 @@ impl Parser {
                         let entries = items.into_iter().enumerate().map(|(i, p)| (i as f32, p)).collect();
                         b.pigment_map = Some(BlendMap { entries });
                     }
+                }
+                if let Some(p) = &b.pattern {
+                    self.end_pattern_head(&p.kind)?;
                 }
             }
             _ if self.starts_colour(t) => {
@@ -362,6 +366,7 @@ impl Parser {
                     }
                     normal.map = Some(NormalMap::Normals(BlendMap { entries }));
                 }
+                self.end_pattern_head(&normal.pattern.kind)?;
                 self.opt_comma()?;
                 let next = self.peek()?;
                 if self.starts_expression(next) {
@@ -773,6 +778,7 @@ impl Parser {
             return self.tiles_texture(t);
         }
         let kind = self.pattern_head(t)?;
+        self.only_in_normals(&kind, t)?;
         let average = kind == PatternKind::Average;
         let n = list_size(&kind);
         let mut pattern = Pattern::new(kind);
@@ -793,6 +799,7 @@ impl Parser {
                 entries = Some(BlendMap { entries: items });
             }
         }
+        self.end_pattern_head(&pattern.kind)?;
         loop {
             let t = self.next()?;
             match t.kind {

@@ -116,6 +116,8 @@ pub enum FileGamma {
     Png(f64),
     /// No statement, and none assumed (PPM, PGM).
     Raw,
+    /// Linear light (OpenEXR), converted to the working gamma.
+    Linear,
 }
 
 /// Decoded pixels, row 0 at the top of the file.
@@ -140,6 +142,14 @@ pub enum Pixels {
         /// A ≤8-bit greyscale PNG without alpha, which POV-Ray re-quantises
         /// through an 8-bit grey after decoding.
         requantised: bool,
+    },
+    /// Floating-point colour images (OpenEXR): linear RGBA, alpha 1 when
+    /// the file has none; values may exceed 1.
+    Float {
+        /// RGBA per pixel.
+        values: Vec<[f32; 4]>,
+        /// Whether the file has an alpha channel.
+        has_alpha: bool,
     },
     /// Colour images.
     Colour {
@@ -184,6 +194,7 @@ pub fn decode(kind: FileType, bytes: &[u8]) -> Result<RawImage, String> {
         FileType::Bmp => decode_with_image(bytes, image::ImageFormat::Bmp, FileGamma::DefaultSrgb),
         FileType::Jpeg => decode_with_image(bytes, image::ImageFormat::Jpeg, FileGamma::DefaultSrgb),
         FileType::Ppm | FileType::Pgm => decode_with_image(bytes, image::ImageFormat::Pnm, FileGamma::Raw),
+        FileType::Exr => decode_exr(bytes),
         other => Err(format!("{} image files are not supported yet", other.keyword())),
     }
 }
@@ -307,6 +318,46 @@ fn decode_gif(bytes: &[u8]) -> Result<RawImage, String> {
         height,
         pixels: Pixels::Palette { indices, entries },
         gamma: FileGamma::DefaultSrgb,
+    })
+}
+
+/// An OpenEXR file's first layer, as linear float RGBA.
+fn decode_exr(bytes: &[u8]) -> Result<RawImage, String> {
+    use exr::prelude::*;
+    struct Buffer {
+        width: usize,
+        values: Vec<[f32; 4]>,
+        has_alpha: bool,
+    }
+    let image = read()
+        .no_deep_data()
+        .largest_resolution_level()
+        .rgba_channels(
+            |size, channels: &RgbaChannels| Buffer {
+                width: size.width(),
+                values: vec![[0.0; 4]; size.width() * size.height()],
+                has_alpha: channels.3.is_some(),
+            },
+            |b: &mut Buffer, at, (r, g, bl, a): (f32, f32, f32, f32)| {
+                let w = b.width;
+                b.values[at.y() * w + at.x()] = [r, g, bl, a];
+            },
+        )
+        .first_valid_layer()
+        .all_attributes()
+        .non_parallel()
+        .from_buffered(Cursor::new(bytes))
+        .map_err(|e| e.to_string())?;
+    let size = image.layer_data.size;
+    let b = image.layer_data.channel_data.pixels;
+    Ok(RawImage {
+        width: size.width(),
+        height: size.height(),
+        pixels: Pixels::Float {
+            values: b.values,
+            has_alpha: b.has_alpha,
+        },
+        gamma: FileGamma::Linear,
     })
 }
 

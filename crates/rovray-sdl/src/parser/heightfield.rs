@@ -140,6 +140,12 @@ impl Parser {
                         }
                         to_u16(g)
                     }
+                    // POV-Ray counts float images as 8-bit ones here: red
+                    // is the high byte, green the low one.
+                    Pixels::Float { values, .. } => {
+                        let [r, g] = [0, 1].map(|i| decode(values[k][i] as f64));
+                        ((r as f64 * 256.0 + g as f64) * 255.0) as i64 as u16
+                    }
                     Pixels::Colour { values, max, .. } => {
                         let m = *max as f64;
                         let [r, g, b] = [0, 1, 2].map(|i| decode(values[k][i] as f64 / m));

@@ -157,10 +157,11 @@ impl Parser {
                 | FileType::Jpeg
                 | FileType::Ppm
                 | FileType::Pgm
+                | FileType::Exr
         ) {
             return Err(self.diag(Diagnostic::unsupported(
                 span,
-                &format!("{} image files", kind.keyword()),
+                &format!("the {} image format", kind.keyword()),
             )));
         }
         let Some(path) = self.find_image(name, kind) else {
@@ -371,6 +372,14 @@ impl Parser {
                 }
                 has_alpha = alpha.is_some();
             }
+            Pixels::Float { values, has_alpha: a } => {
+                for v in values {
+                    let t = if *a { 1.0 - v[3] } else { 0.0 };
+                    let c = |x: f32| decode(x as f64);
+                    colours.push(Rgbft::new(c(v[0]), c(v[1]), c(v[2]), 0.0, t));
+                }
+                has_alpha = *a;
+            }
             Pixels::Colour {
                 values,
                 has_alpha: a,
@@ -427,6 +436,7 @@ impl Parser {
                 FileGamma::Srgb => Box::new(srgb_decode),
                 FileGamma::DefaultSrgb if v37 => Box::new(srgb_decode),
                 FileGamma::DefaultSrgb | FileGamma::Raw => return Box::new(|v| v as f32),
+                FileGamma::Linear => Box::new(|v: f64| v),
                 FileGamma::Png(g) => Box::new(move |v: f64| v.powf(1.0 / g)),
             },
         };

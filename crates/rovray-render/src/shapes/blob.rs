@@ -60,6 +60,8 @@ struct Entry {
     element: Element,
     rad2: f64,
     c: [f64; 3],
+    /// The component's own texture (a cylinder's three elements share it).
+    texture: Option<std::sync::Arc<rovray_scene::Texture>>,
 }
 
 /// A blob.
@@ -110,7 +112,15 @@ impl Blob {
             let rad2 = c.radius * c.radius;
             let s = c.strength;
             let coef = [s / (rad2 * rad2), -(2.0 * s) / rad2, s];
-            let mut push = |element| entries.push(Entry { element, rad2, c: coef });
+            let texture = c.texture.clone();
+            let mut push = |element| {
+                entries.push(Entry {
+                    element,
+                    rad2,
+                    c: coef,
+                    texture: texture.clone(),
+                })
+            };
             match (&c.kind, &c.transform) {
                 (BlobKind::Sphere { centre }, None) => push(Element::Sphere(*centre)),
                 (BlobKind::Sphere { centre }, Some(t)) => push(Element::Ellipsoid(*centre, *t)),
@@ -469,6 +479,39 @@ impl Blob {
             found.sort_unstable();
             found.iter().for_each(|&i| f(i));
         });
+    }
+
+    /// Whether any component has its own texture: then the surface's
+    /// texture is the components' textures mixed by their field there.
+    pub fn has_component_textures(&self) -> bool {
+        self.entries.iter().any(|e| e.texture.is_some())
+    }
+
+    /// Calls `f` with the texture of each component that adds to the field
+    /// at world point `p` (None: the blob's own texture) and its weight,
+    /// the size of its field there; the weights sum to 1. POV-Ray's
+    /// `Determine_Textures`. Returns false when no component reaches `p`.
+    pub fn component_textures<'a>(
+        &'a self,
+        p: DVec3,
+        transform: Option<&Transform>,
+        mut f: impl FnMut(Option<&'a rovray_scene::Texture>, f32),
+    ) -> bool {
+        // Every entry, not just those of the tree at `x`: `f` shades, and
+        // shading may look up entries of this blob again.
+        let x = transform.map_or(p, |t| t.inverse_point(p));
+        let total: f32 = self.entries.iter().map(|e| Self::density(e, x).abs() as f32).sum();
+        if total <= 0.0 {
+            return false;
+        }
+        let scale = 1.0 / total;
+        for e in &self.entries {
+            let d = Self::density(e, x).abs();
+            if d > 0.0 {
+                f(e.texture.as_deref(), d as f32 * scale);
+            }
+        }
+        true
     }
 
     /// Inside test at a local point.

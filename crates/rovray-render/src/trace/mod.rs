@@ -420,7 +420,24 @@ impl<'a> Tracer<'a> {
                 }
                 sum
             }
-            None => self.texture_colour(texture, p, &mut warps, &at),
+            None => match &leaf.prim {
+                crate::shapes::Primitive::Blob(b)
+                    if b.has_component_textures() && !(from_inside && mat.interior_texture.is_some()) =>
+                {
+                    let mut sum = TraceColour::default();
+                    let found = b.component_textures(p, leaf.transform.as_deref(), |t, w| {
+                        let c = self.texture_colour(t.unwrap_or(texture), p, &mut warps, &at);
+                        sum.rgb += c.rgb * w;
+                        sum.t += c.t * w;
+                    });
+                    if found {
+                        sum
+                    } else {
+                        self.texture_colour(texture, p, &mut warps, &at)
+                    }
+                }
+                _ => self.texture_colour(texture, p, &mut warps, &at),
+            },
         };
         warps.clear();
         self.warp_lists.push(warps);

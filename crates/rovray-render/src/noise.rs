@@ -89,11 +89,6 @@ fn h(i: usize) -> usize {
     hash_table()[i] as usize
 }
 
-/// `Hash2d(a, b) = H[H[a] ^ b]`.
-fn hash2d(a: usize, b: usize) -> usize {
-    h(h(a) ^ b)
-}
-
 /// `Hash3d(a, b, c) = H[H[H[a & 4095] ^ (b & 4095)] ^ (c & 4095)]`.
 pub fn hash3d(a: i64, b: i64, c: i64) -> usize {
     h(h(h((a & 4095) as usize) ^ (b & 4095) as usize) ^ (c & 4095) as usize)
@@ -126,28 +121,44 @@ fn axis(c: f64) -> Axis {
     }
 }
 
-/// One corner term: `w·(V[k]/2 + V[k+1]·dx + V[k+2]·dy + V[k+3]·dz)`, offset by `o` values.
-fn term(hash: usize, kz: usize, w: f64, d: DVec3, o: usize) -> f64 {
-    let k = (h(hash ^ kz) & 255) + o;
-    w * (VALUES[k] * 0.5 + VALUES[k + 1] * d.x + VALUES[k + 2] * d.y + VALUES[k + 3] * d.z)
+/// The hash table with indices masked to its size: every index the noise
+/// functions build is below 8192 already, so the mask only spares the
+/// bounds checks.
+fn hasher() -> impl Fn(usize) -> usize {
+    let table = hash_table();
+    move |i: usize| table[i & 8191] as usize
+}
+
+/// One corner term: `w·(V[k]/2 + V[k+1]·dx + V[k+2]·dy + V[k+3]·dz)`, the
+/// values `v` starting at `V[k]`.
+fn term(v: &[f64], w: f64, d: DVec3) -> f64 {
+    w * (v[0] * 0.5 + v[1] * d.x + v[2] * d.y + v[3] * d.z)
+}
+
+/// The twelve values from `V[k]` on, `k` the corner's hash (at most 255,
+/// so they always exist).
+fn values_at(k: usize) -> &'static [f64] {
+    &VALUES[k & 255..(k & 255) + 12]
 }
 
 /// The raw lattice sum of generators 1 and 2.
 fn lattice(p: DVec3) -> f64 {
+    let h = hasher();
     let (x, y, z) = (axis(p.x), axis(p.y), axis(p.z));
-    let h00 = hash2d(x.cell, y.cell);
-    let h10 = hash2d(x.cell + 1, y.cell);
-    let h01 = hash2d(x.cell, y.cell + 1);
-    let h11 = hash2d(x.cell + 1, y.cell + 1);
+    let h00 = h(h(x.cell) ^ y.cell);
+    let h10 = h(h(x.cell + 1) ^ y.cell);
+    let h01 = h(h(x.cell) ^ (y.cell + 1));
+    let h11 = h(h(x.cell + 1) ^ (y.cell + 1));
     let (iz, iz1) = (z.cell, z.cell + 1);
-    term(h00, iz, x.t * y.t * z.t, DVec3::new(x.f, y.f, z.f), 0)
-        + term(h10, iz, x.s * y.t * z.t, DVec3::new(x.g, y.f, z.f), 0)
-        + term(h01, iz, x.t * y.s * z.t, DVec3::new(x.f, y.g, z.f), 0)
-        + term(h11, iz, x.s * y.s * z.t, DVec3::new(x.g, y.g, z.f), 0)
-        + term(h00, iz1, x.t * y.t * z.s, DVec3::new(x.f, y.f, z.g), 0)
-        + term(h10, iz1, x.s * y.t * z.s, DVec3::new(x.g, y.f, z.g), 0)
-        + term(h01, iz1, x.t * y.s * z.s, DVec3::new(x.f, y.g, z.g), 0)
-        + term(h11, iz1, x.s * y.s * z.s, DVec3::new(x.g, y.g, z.g), 0)
+    let v = |hash: usize, kz: usize| values_at(h(hash ^ kz));
+    term(v(h00, iz), x.t * y.t * z.t, DVec3::new(x.f, y.f, z.f))
+        + term(v(h10, iz), x.s * y.t * z.t, DVec3::new(x.g, y.f, z.f))
+        + term(v(h01, iz), x.t * y.s * z.t, DVec3::new(x.f, y.g, z.f))
+        + term(v(h11, iz), x.s * y.s * z.t, DVec3::new(x.g, y.g, z.f))
+        + term(v(h00, iz1), x.t * y.t * z.s, DVec3::new(x.f, y.f, z.g))
+        + term(v(h10, iz1), x.s * y.t * z.s, DVec3::new(x.g, y.f, z.g))
+        + term(v(h01, iz1), x.t * y.s * z.s, DVec3::new(x.f, y.g, z.g))
+        + term(v(h11, iz1), x.s * y.s * z.s, DVec3::new(x.g, y.g, z.g))
 }
 
 /// POV-Ray's `Noise()` in [0, 1] for noise generator `gen`.
@@ -161,11 +172,12 @@ pub fn noise(p: DVec3, gen: u8) -> f64 {
 
 /// POV-Ray's vector noise `DNoise()` (not offset, not clamped).
 pub fn dnoise(p: DVec3) -> DVec3 {
+    let h = hasher();
     let (x, y, z) = (axis(p.x), axis(p.y), axis(p.z));
-    let h00 = hash2d(x.cell, y.cell);
-    let h10 = hash2d(x.cell + 1, y.cell);
-    let h11 = hash2d(x.cell + 1, y.cell + 1);
-    let h01 = hash2d(x.cell, y.cell + 1);
+    let h00 = h(h(x.cell) ^ y.cell);
+    let h10 = h(h(x.cell + 1) ^ y.cell);
+    let h11 = h(h(x.cell + 1) ^ (y.cell + 1));
+    let h01 = h(h(x.cell) ^ (y.cell + 1));
     let (iz, iz1) = (z.cell, z.cell + 1);
     // Corners in POV-Ray's order: 000 100 110 010 011 111 101 001.
     let corners = [
@@ -180,9 +192,10 @@ pub fn dnoise(p: DVec3) -> DVec3 {
     ];
     let mut r = DVec3::ZERO;
     for (hash, kz, w, d) in corners {
-        r.x += term(hash, kz, w, d, 0);
-        r.y += term(hash, kz, w, d, 4);
-        r.z += term(hash, kz, w, d, 8);
+        let v = values_at(h(hash ^ kz));
+        r.x += term(&v[0..4], w, d);
+        r.y += term(&v[4..8], w, d);
+        r.z += term(&v[8..12], w, d);
     }
     r
 }

@@ -141,6 +141,9 @@ pub struct Parser {
     scopes: Scopes,
     cursors: Vec<Cursor>,
     pushback: Vec<Pending>,
+    /// The last identifier `next` returned, and whether it was a macro
+    /// call held back: `unget` of that token then needs no lookup.
+    last_ident: Option<(stream::Tok, bool)>,
     conds: Vec<Cond>,
     /// Directives are not executed at exactly this nesting (the top level of
     /// a `#declare` right-hand side, as in POV-Ray), so a declaration is bound
@@ -223,6 +226,7 @@ impl Parser {
             scopes: Scopes::default(),
             cursors: Vec::new(),
             pushback: Vec::new(),
+            last_ident: None,
             conds: Vec::new(),
             directive_block: None,
             lookahead_only: false,

@@ -430,7 +430,11 @@ impl Parser {
                         self.while_skipping(|p| p.skip_use_suffix())?;
                         return Err(err);
                     }
-                    _ => return Ok(tok),
+                    held => {
+                        let held_macro = matches!(held, Some(Value::Macro(_)));
+                        self.last_ident = Some((tok, held_macro));
+                        return Ok(tok);
+                    }
                 },
                 _ => return Ok(tok),
             }
@@ -572,14 +576,30 @@ impl Parser {
             }
             // A macro call held back where directives were blocked is
             // expanded when it is read again where they are not.
-            TokenKind::Ident(sym) => !matches!(self.scopes.lookup(sym), Some(Value::Macro(_))),
+            TokenKind::Ident(sym) => match self.last_ident {
+                Some((last, held_macro)) if last == tok => !held_macro,
+                _ => !matches!(self.scopes.lookup(sym), Some(Value::Macro(_))),
+            },
             _ => true,
         };
         self.pushback.push(Pending { tok, processed });
     }
 
+    /// The token given back last, when reading it again would just return
+    /// it (and giving it back again restore the same state): then looking
+    /// at it needs neither `next` nor `unget`.
+    fn given_back(&self) -> Option<Tok> {
+        self.pushback
+            .last()
+            .filter(|p| p.processed && !matches!(p.tok.kind, TokenKind::Punct(_)))
+            .map(|p| p.tok)
+    }
+
     /// The next token, left in the stream.
     pub(super) fn peek(&mut self) -> PResult<Tok> {
+        if let Some(t) = self.given_back() {
+            return Ok(t);
+        }
         let t = self.next()?;
         self.unget(t);
         Ok(t)
@@ -587,6 +607,10 @@ impl Parser {
 
     /// Consumes the next token if it is the punctuation `p`.
     pub(super) fn accept(&mut self, p: Punct) -> PResult<bool> {
+        if self.given_back().is_some() {
+            // Not punctuation, so not `p`.
+            return Ok(false);
+        }
         let t = self.next()?;
         if t.is(p) {
             Ok(true)
@@ -598,6 +622,9 @@ impl Parser {
 
     /// Consumes the next token if it is the keyword `k`.
     pub(super) fn accept_kw(&mut self, k: Keyword) -> PResult<Option<Tok>> {
+        if self.given_back().is_some_and(|t| !t.is_kw(k)) {
+            return Ok(None);
+        }
         let t = self.next()?;
         if t.is_kw(k) {
             Ok(Some(t))

@@ -21,7 +21,8 @@
 //! generated 500 000-triangle mesh2 rendered at 640×480 (written to a
 //! temporary folder). Both renderers get the same size and `+A`. rovray also
 //! renders each scene with one thread (`+WT1`): the ratio of its render
-//! phases, one thread to two, is the scaling column.
+//! phases, one thread to two, is the scaling column (best of three of each
+//! when the render phase is under a second).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -335,14 +336,29 @@ fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
             .arg(format!("+O{}", work.join("rov.png").display()))
             .current_dir(dir),
     );
-    let (_, err1) = measure(
-        Command::new(&c.rovray)
-            .args(&common)
-            .arg("+WT1")
-            .arg(format!("+O{}", work.join("rov1.png").display()))
-            .current_dir(dir),
-    );
-    let render_phase = render_seconds(&err).zip(render_seconds(&err1));
+    let render_with = |threads: Option<&str>| {
+        let mut cmd = Command::new(&c.rovray);
+        cmd.args(&common);
+        if let Some(t) = threads {
+            cmd.arg(t);
+        }
+        let (_, e) = measure(
+            cmd.arg(format!("+O{}", work.join("rov1.png").display()))
+                .current_dir(dir),
+        );
+        render_seconds(&e)
+    };
+    let mut two = render_seconds(&err);
+    let mut one = render_with(Some("+WT1"));
+    // Render phases under a second vary by tens of percent from run to
+    // run on a shared machine: the best of three of each is compared.
+    if two.is_some_and(|t| t < SHORT_RENDER) {
+        for _ in 0..2 {
+            two = best(two, render_with(None));
+            one = best(one, render_with(Some("+WT1")));
+        }
+    }
+    let render_phase = two.zip(one);
     let (povray, _) = measure(
         Command::new("povray")
             .args(&common)
@@ -361,6 +377,18 @@ fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
         povray,
         rays_per_second: rays_per_second(&err),
         render_phase,
+    }
+}
+
+/// Render phases shorter than this (seconds) are measured three times.
+const SHORT_RENDER: f64 = 1.0;
+
+/// The smaller of two optional times.
+fn best(a: Option<f64>, b: Option<f64>) -> Option<f64> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, None) => x,
+        (None, y) => y,
     }
 }
 

@@ -54,6 +54,7 @@ fn generic_power(a: f64, b: f64, n: usize) -> (f64, f64) {
 }
 
 /// The value of an escaped point.
+#[inline(never)]
 fn exterior(f: &Fractal, col: u32, a: f64, b: f64) -> f64 {
     let (ty, ef) = f.exterior;
     match ty {
@@ -70,6 +71,7 @@ fn exterior(f: &Fractal, col: u32, a: f64, b: f64) -> f64 {
 }
 
 /// The value of a point that never escaped.
+#[inline(never)]
 fn interior(f: &Fractal, a: f64, b: f64, mindist2: f64) -> f64 {
     let (ty, k) = f.interior;
     match ty {
@@ -93,50 +95,83 @@ pub fn value(f: &Fractal, x: f64, y: f64) -> f64 {
     }
 }
 
-/// mandel and julia: z starts at the point and iterates z^n + c.
+/// mandel and julia: z starts at the point and iterates z^n + c. Each
+/// exponent gets its own loop, so the loop keeps its values in registers.
 fn escape(f: &Fractal, x: f64, y: f64, c: [f64; 2]) -> f64 {
-    let (mut a, mut b) = (x, y);
-    let (mut a2, mut b2) = (a * a, b * b);
-    let mut mindist2 = a2 + b2;
-    for col in 0..f.iterations {
-        let dist2;
-        match f.exponent {
-            2 => {
-                b = (2.0 * a) * b + c[1];
-                a = (a2 - b2) + c[0];
-                a2 = a * a;
-                b2 = b * b;
-                dist2 = a2 + b2;
-            }
-            3 => {
-                b = ((3.0 * a2) * b - b2 * b) + c[1];
-                a = (a2 * a - (3.0 * a) * b2) + c[0];
-                a2 = a * a;
-                b2 = b * b;
-                dist2 = a2 + b2;
-            }
-            4 => {
-                b = 4.0 * ((a2 * a) * b - (a * b2) * b) + c[1];
-                a = ((a2 * a2 - (6.0 * a2) * b2) + b2 * b2) + c[0];
-                a2 = a * a;
-                b2 = b * b;
-                dist2 = a2 + b2;
-            }
-            n => {
-                let (re, im) = generic_power(a, b, n as usize);
-                a = re + c[0];
-                b = im + c[1];
-                dist2 = a * a + b * b;
-            }
-        }
-        if dist2 < mindist2 {
-            mindist2 = dist2;
-        }
-        if dist2 > BAILOUT {
-            return exterior(f, col, a, b);
-        }
+    match f.exponent {
+        2 => escape_squared(f, x, y, c[0], c[1]),
+        3 => escape_cubed(f, x, y, c[0], c[1]),
+        4 => escape_fourth(f, x, y, c[0], c[1]),
+        n => escape_power(f, x, y, c[0], c[1], n as usize),
     }
-    interior(f, a, b, mindist2)
+}
+
+// Each exponent has its own function so that its loop is compiled alone
+// and keeps every value in a register (sharing one function made the
+// compiler spill z to the stack, a third slower).
+
+/// z² + c.
+#[inline(never)]
+fn escape_squared(f: &Fractal, x: f64, y: f64, cr: f64, ci: f64) -> f64 {
+    iterate(f, x, y, move |a, b, a2, b2| ((a2 - b2) + cr, (2.0 * a) * b + ci))
+}
+
+/// z³ + c.
+#[inline(never)]
+fn escape_cubed(f: &Fractal, x: f64, y: f64, cr: f64, ci: f64) -> f64 {
+    iterate(f, x, y, move |a, b, a2, b2| {
+        ((a2 * a - (3.0 * a) * b2) + cr, ((3.0 * a2) * b - b2 * b) + ci)
+    })
+}
+
+/// z⁴ + c.
+#[inline(never)]
+fn escape_fourth(f: &Fractal, x: f64, y: f64, cr: f64, ci: f64) -> f64 {
+    iterate(f, x, y, move |a, b, a2, b2| {
+        (
+            ((a2 * a2 - (6.0 * a2) * b2) + b2 * b2) + cr,
+            4.0 * ((a2 * a) * b - (a * b2) * b) + ci,
+        )
+    })
+}
+
+/// zⁿ + c for the other exponents.
+#[inline(never)]
+fn escape_power(f: &Fractal, x: f64, y: f64, cr: f64, ci: f64, n: usize) -> f64 {
+    iterate(f, x, y, move |a, b, _, _| {
+        let (re, im) = generic_power(a, b, n);
+        (re + cr, im + ci)
+    })
+}
+
+/// The escape-time loop around one step `z ← step(a, b, a², b²)`.
+#[inline(always)]
+fn iterate(f: &Fractal, x: f64, y: f64, step: impl Fn(f64, f64, f64, f64) -> (f64, f64)) -> f64 {
+    let iterations = f.iterations;
+    let (mut a, mut b) = (x, y);
+    let (mut a2, mut b2) = (x * x, y * y);
+    let mut mindist2 = a2 + b2;
+    let mut col = 0;
+    let mut escaped = false;
+    while col < iterations {
+        let (na, nb) = step(a, b, a2, b2);
+        a = na;
+        b = nb;
+        a2 = a * a;
+        b2 = b * b;
+        let dist2 = a2 + b2;
+        mindist2 = if dist2 < mindist2 { dist2 } else { mindist2 };
+        if dist2 > BAILOUT {
+            escaped = true;
+            break;
+        }
+        col += 1;
+    }
+    if escaped {
+        exterior(f, col, a, b)
+    } else {
+        interior(f, a, b, mindist2)
+    }
 }
 
 /// magnet 1 and 2: z ← (rational function of z and c)², escaping far out

@@ -427,7 +427,15 @@ pub fn item_hit(
 ) -> Option<Hit> {
     scratch.hits.clear();
     let box_ray = BoxRay::new(ray.origin, ray.direction);
-    let node = &scene.items[item as usize].node;
+    let it = &scene.items[item as usize];
+    // The item's boxes first, as the full search tests them: most rays that
+    // try the cached blocker pass far from it.
+    for &(lo, hi) in it.bounds.iter().chain(it.crop.as_deref()) {
+        if !crosses_box(&box_ray, lo, hi, max_t) {
+            return None;
+        }
+    }
+    let node = &it.node;
     all_hits(
         scene,
         node,

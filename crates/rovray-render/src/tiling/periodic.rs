@@ -554,6 +554,58 @@ pub(super) fn hexagon_square_triangle(x: f64, z: f64, six: bool) -> f64 {
     }
 }
 
+/// One step folding a twisted row of tilings 19 and 20 onto the next: a
+/// point beyond `x_from`, above (or below) `z_edge`, moves back by `x_from`
+/// and up by `dz`.
+struct TwistShift {
+    x_from: f64,
+    above: bool,
+    z_edge: f64,
+    dz: f64,
+}
+
+const TWIST_RIGHT: [TwistShift; 3] = [
+    TwistShift {
+        x_from: 4.5,
+        above: true,
+        z_edge: SQRT3,
+        dz: -SQRT3_2,
+    },
+    TwistShift {
+        x_from: 5.0,
+        above: false,
+        z_edge: SQRT3_2,
+        dz: SQRT3,
+    },
+    TwistShift {
+        x_from: 2.5,
+        above: false,
+        z_edge: SQRT3,
+        dz: SQRT3_2,
+    },
+];
+
+const TWIST_LEFT: [TwistShift; 3] = [
+    TwistShift {
+        x_from: 2.0,
+        above: false,
+        z_edge: SQRT3_2,
+        dz: SQRT3,
+    },
+    TwistShift {
+        x_from: 4.5,
+        above: false,
+        z_edge: SQRT3,
+        dz: SQRT3_2,
+    },
+    TwistShift {
+        x_from: 2.5,
+        above: true,
+        z_edge: SQRT3,
+        dz: -SQRT3_2,
+    },
+];
+
 /// Tilings 19 and 20: hexagons each surrounded by triangles, the rows
 /// shifted so the pattern twists to the right (19) or left (20)
 /// (snub hexagonal).
@@ -570,31 +622,11 @@ pub(super) fn hexagon_triangle_twisted(x: f64, z: f64, right: bool) -> f64 {
     }
     let mut z = z - 3.0 * SQRT3_2 * (z / (3.0 * SQRT3_2)).floor();
     x = wrap(x + 7.0, 7.0);
-    if right {
-        if x > 4.5 && z > SQRT3 {
-            x -= 4.5;
-            z -= SQRT3_2;
-        }
-        if x > 5.0 && z < SQRT3_2 {
-            x -= 5.0;
-            z += SQRT3;
-        }
-        if x > 2.5 && z < SQRT3 {
-            x -= 2.5;
-            z += SQRT3_2;
-        }
-    } else {
-        if x > 2.0 && z < SQRT3_2 {
-            x -= 2.0;
-            z += SQRT3;
-        }
-        if x > 4.5 && z < SQRT3 {
-            x -= 4.5;
-            z += SQRT3_2;
-        }
-        if x > 2.5 && z > SQRT3 {
-            x -= 2.5;
-            z -= SQRT3_2;
+    for s in if right { &TWIST_RIGHT } else { &TWIST_LEFT } {
+        let beyond = if s.above { z > s.z_edge } else { z < s.z_edge };
+        if x > s.x_from && beyond {
+            x -= s.x_from;
+            z += s.dz;
         }
     }
     let mut kind = 0;

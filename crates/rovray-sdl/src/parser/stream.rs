@@ -365,6 +365,8 @@ impl Parser {
             if processed {
                 return Ok(tok);
             }
+            // Only an identifier returned plainly (below) is recorded.
+            self.last_ident = None;
             match tok.kind {
                 TokenKind::Punct(Punct::LBrace) => {
                     self.brace_depth += 1;

@@ -511,11 +511,22 @@ impl Parser {
     }
 
     /// The object's outermost texture, created from the defaults if absent.
-    fn texture_of(&self, obj: &mut Object) -> Texture {
-        match obj.texture.take() {
+    /// A `pigment`, `finish` or `normal` block (keyword `k` read) applied to
+    /// the top layer of `texture` (the default texture when there is none),
+    /// as on an object or a blob component.
+    pub(super) fn texture_part(&mut self, k: Keyword, texture: Option<Arc<Texture>>) -> PResult<Arc<Texture>> {
+        self.expect_open(k.as_str())?;
+        let mut tex = match texture {
             Some(t) => Arc::try_unwrap(t).unwrap_or_else(|t| (*t).clone()),
             None => self.defaults.texture(),
+        };
+        let top = tex.layers.last_mut().expect("layer");
+        match k {
+            Keyword::Pigment => top.pigment = self.parse_pigment_body(std::mem::take(&mut top.pigment))?,
+            Keyword::Finish => top.finish = self.parse_finish_body(top.finish.clone())?,
+            _ => top.normal = Some(self.parse_normal_body(top.normal.take())?),
         }
+        Ok(Arc::new(tex))
     }
 
     /// A `texture { }` statement (keyword `at` read) layered over the
@@ -570,26 +581,9 @@ impl Parser {
                     let old = obj.texture.take();
                     obj.texture = Some(self.layer_texture(t, old)?);
                 }
-                Pigment => {
-                    self.expect_open("pigment")?;
-                    let mut tex = self.texture_of(obj);
-                    let top = tex.layers.last_mut().expect("layer");
-                    top.pigment = self.parse_pigment_body(std::mem::take(&mut top.pigment))?;
-                    obj.texture = Some(Arc::new(tex));
-                }
-                Finish => {
-                    self.expect_open("finish")?;
-                    let mut tex = self.texture_of(obj);
-                    let top = tex.layers.last_mut().expect("layer");
-                    top.finish = self.parse_finish_body(top.finish.clone())?;
-                    obj.texture = Some(Arc::new(tex));
-                }
-                Normal => {
-                    self.expect_open("normal")?;
-                    let mut tex = self.texture_of(obj);
-                    let top = tex.layers.last_mut().expect("layer");
-                    top.normal = Some(self.parse_normal_body(top.normal.take())?);
-                    obj.texture = Some(Arc::new(tex));
+                Pigment | Finish | Normal => {
+                    let old = obj.texture.take();
+                    obj.texture = Some(self.texture_part(k, old)?);
                 }
                 Interior => {
                     self.expect_open("interior")?;

@@ -313,22 +313,8 @@ impl Parser {
                                 c.texture = Some(self.layer_texture(m, old)?);
                             }
                             Some(mk @ (Keyword::Pigment | Keyword::Normal | Keyword::Finish)) => {
-                                // Like an object's: the top layer of the
-                                // component's texture (the default one to start).
-                                self.expect_open(mk.as_str())?;
-                                let mut tex = match c.texture.take() {
-                                    Some(t) => std::sync::Arc::try_unwrap(t).unwrap_or_else(|t| (*t).clone()),
-                                    None => self.defaults.texture(),
-                                };
-                                let top = tex.layers.last_mut().expect("layer");
-                                match mk {
-                                    Keyword::Pigment => {
-                                        top.pigment = self.parse_pigment_body(std::mem::take(&mut top.pigment))?
-                                    }
-                                    Keyword::Finish => top.finish = self.parse_finish_body(top.finish.clone())?,
-                                    _ => top.normal = Some(self.parse_normal_body(top.normal.take())?),
-                                }
-                                c.texture = Some(std::sync::Arc::new(tex));
+                                let old = c.texture.take();
+                                c.texture = Some(self.texture_part(mk, old)?);
                             }
                             _ => return self.no_matching(k.as_str(), m),
                         }

@@ -56,6 +56,7 @@ fn object(u: &mut Unstructured, depth: u32) -> Result<Object> {
             op,
             children,
             light_group: None,
+            placement: None,
         })
     } else {
         leaf(u)?

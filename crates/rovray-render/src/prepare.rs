@@ -231,7 +231,17 @@ impl Builder {
                 }
                 self.csg_depth -= 1;
                 let total = match csg.op {
-                    CsgOp::Intersection => intersection_bounds(&sources, &bounds),
+                    CsgOp::Intersection => {
+                        let world = intersection_bounds(&sources, &bounds);
+                        let written = csg
+                            .placement
+                            .as_deref()
+                            .and_then(|p| self.written_frame_bounds(&sources, p));
+                        match (world, written) {
+                            (Some(a), Some(b)) => Some((a.0.max(b.0), a.1.min(b.1))),
+                            (a, b) => a.or(b),
+                        }
+                    }
                     op => csg_bounds(op, &bounds),
                 };
                 let boxed = children.iter().map(|n| self.inside_within_box(n)).collect();
@@ -339,6 +349,69 @@ impl Builder {
         }
     }
 
+    /// The box of an intersection computed where it was written, then
+    /// carried through the transformations applied to it since (`placement`),
+    /// as POV-Ray bounds intersections: a plane perpendicular to an axis in
+    /// that frame cuts the box even after a rotation tilts it. None when no
+    /// such plane helps or a child's box cannot be computed here.
+    fn written_frame_bounds(&self, children: &[&Object], placement: &Transform) -> Option<Aabb> {
+        let back = placement.inverted();
+        let mut local = Vec::with_capacity(children.len());
+        for c in children {
+            if !c.clip.is_empty() || !c.bound.is_empty() {
+                return None;
+            }
+            let mut l = (*c).clone();
+            l.transform_geometry(&back);
+            local.push(l);
+        }
+        let cuts = local
+            .iter()
+            .any(|c| matches!(c.shape, Shape::Plane { normal, .. } if plane_half_space(normal, 0.0).is_some()));
+        if !cuts {
+            return None;
+        }
+        let boxes = local.iter().map(|c| self.plain_bounds(c)).collect::<Option<Vec<_>>>()?;
+        let refs: Vec<&Object> = local.iter().collect();
+        let (lo, hi) = intersection_bounds(&refs, &boxes)?;
+        // POV-Ray does not use a degenerate box.
+        if lo.cmpgt(hi).any() || (hi - lo).max_element() > crate::shapes::CRITICAL_LENGTH {
+            return None;
+        }
+        Some(crate::shapes::transform_box(lo, hi, placement))
+    }
+
+    /// An object's world box without building its tree: None when it has
+    /// clips or bounds (or is a light), Some(None) when it is unbounded.
+    fn plain_bounds(&self, o: &Object) -> Option<Option<Aabb>> {
+        if !o.clip.is_empty() || !o.bound.is_empty() {
+            return None;
+        }
+        match &o.shape {
+            Shape::Csg(csg) => {
+                let kids: Vec<&Object> = csg
+                    .children
+                    .iter()
+                    .filter(|c| !matches!(c.shape, Shape::Light(_)))
+                    .collect();
+                let boxes = kids.iter().map(|c| self.plain_bounds(c)).collect::<Option<Vec<_>>>()?;
+                Some(match csg.op {
+                    CsgOp::Intersection => intersection_bounds(&kids, &boxes),
+                    op => csg_bounds(op, &boxes),
+                })
+            }
+            Shape::Light(_) => None,
+            shape => {
+                let (prim, transform) = Primitive::from_shape(shape, o.transform.as_deref(), &self.patterns)?;
+                Some(if o.flags.inverse {
+                    None
+                } else {
+                    prim.bounds(transform.as_ref())
+                })
+            }
+        }
+    }
+
     /// Whether the inside of `node` lies within its box: not for discs
     /// (a half-space) and height fields (inside reaches below the field).
     fn inside_within_box(&self, node: &Node) -> bool {
@@ -435,20 +508,66 @@ fn csg_bounds(op: CsgOp, children: &[Option<Aabb>]) -> Option<Aabb> {
     })?
 }
 
+/// Half of POV-Ray's `BOUND_HUGE`: the extent of a box side with no limit.
+const UNLIMITED: f64 = 1e10;
+
+/// The half-space box of a plane perpendicular to an axis (POV-Ray's
+/// `Compute_Plane_Min_Max`): such a plane limits its intersection's box on
+/// one side. A tilted plane limits nothing.
+///
+/// The limit lies a little beyond the plane. POV-Ray's box has a face in
+/// the plane, rounded to single precision along its chain of transformed
+/// boxes; rays that graze that face would be decided by rounding this box
+/// cannot reproduce, so here the box only culls and the surfaces decide.
+fn plane_half_space(normal: DVec3, distance: f64) -> Option<Aabb> {
+    const EPSILON: f64 = 1e-10;
+    const MARGIN: f64 = 1e-6;
+    let axis = (0..3).find(|&a| (0..3).all(|o| o == a || normal[o].abs() < EPSILON))?;
+    let mut lo = DVec3::splat(-UNLIMITED);
+    let mut hi = DVec3::splat(UNLIMITED);
+    // Inside is normal·p < distance.
+    let limit = distance / normal[axis];
+    let margin = (limit.abs() + 1.0) * MARGIN;
+    if normal[axis] > 0.0 {
+        hi[axis] = limit + margin;
+    } else {
+        lo[axis] = limit - margin;
+    }
+    Some((lo, hi))
+}
+
 /// Bounds of an intersection as POV-Ray computes them: the common box of
 /// the children, leaving out height fields (their inside reaches below
-/// their box) and narrowing quadrics to the box of the others, last.
+/// their box), cut by axis-aligned planes, and narrowing quadrics to the
+/// box of the others, last.
 fn intersection_bounds(children: &[&Object], boxes: &[Option<Aabb>]) -> Option<Aabb> {
     let meet = |acc: Option<Aabb>, b: Aabb| Some(acc.map_or(b, |a: Aabb| (a.0.max(b.0), a.1.min(b.1))));
     let mut acc: Option<Aabb> = None;
+    let mut half_spaces: Option<Aabb> = None;
     for (c, b) in children.iter().zip(boxes) {
-        if let (Some(b), false) = (b, matches!(c.shape, Shape::HeightField(_) | Shape::Quadric { .. })) {
-            acc = meet(acc, *b);
+        match (&c.shape, b) {
+            // POV-Ray inverts a plane by turning it around, so an inverted
+            // plane limits the box too.
+            (Shape::Plane { normal, distance }, _) => {
+                let side = if c.flags.inverse { -1.0 } else { 1.0 };
+                if let Some(h) = plane_half_space(*normal * side, *distance * side) {
+                    half_spaces = meet(half_spaces, h);
+                }
+            }
+            (Shape::HeightField(_) | Shape::Quadric { .. }, _) => {}
+            (_, Some(b)) => acc = meet(acc, *b),
+            _ => {}
         }
+    }
+    // Planes alone leave the intersection unbounded.
+    if let (Some(a), Some(h)) = (acc, half_spaces) {
+        acc = meet(Some(a), h);
     }
     for c in children {
         if let (Shape::Quadric { coeffs }, false) = (&c.shape, c.flags.inverse) {
-            let around = acc.unwrap_or((DVec3::splat(-1e10), DVec3::splat(1e10)));
+            let around = acc
+                .or(half_spaces)
+                .unwrap_or((DVec3::splat(-UNLIMITED), DVec3::splat(UNLIMITED)));
             if let Some(q) = crate::shapes::quadric_clip_bounds(coeffs, around) {
                 acc = meet(acc, q);
             }

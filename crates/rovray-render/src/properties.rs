@@ -124,7 +124,7 @@ proptest! {
                 second.invert();
             }
             let children = vec![leaf(s.clone()), second];
-            let mut o = Object::new(Shape::Csg(Csg { op, children, light_group: None }), Span::default());
+            let mut o = Object::new(Shape::Csg(Csg { op, children, light_group: None, placement: None }), Span::default());
             o.texture = Some(Arc::new(Default::default()));
             scene_of(vec![o])
         };
@@ -170,7 +170,7 @@ proptest! {
             })
             .collect();
         let mut o = Object::new(
-            Shape::Csg(Csg { op: CsgOp::Intersection, children, light_group: None }),
+            Shape::Csg(Csg { op: CsgOp::Intersection, children, light_group: None, placement: None }),
             Span::default(),
         );
         o.texture = Some(Arc::new(Default::default()));
@@ -229,6 +229,41 @@ proptest! {
     }
 
     #[test]
+    fn an_intersection_cut_by_planes_lies_in_its_box(
+        s in shape(),
+        planes in proptest::collection::vec((0..3usize, any::<bool>(), -1.0..1.0f64, any::<bool>()), 1..4),
+        t in transform(), origin in vec3(), d in direction()
+    ) {
+        // Axis-aligned planes narrow an intersection's box where it is
+        // written; after the transformation every hit must still lie in it.
+        let mut children = vec![leaf(s)];
+        for (axis, negative, distance, inverted) in planes {
+            let mut normal = DVec3::ZERO;
+            normal[axis] = if negative { -1.0 } else { 1.0 };
+            let mut plane = leaf(Shape::Plane { normal, distance });
+            if inverted {
+                plane.invert();
+            }
+            children.push(plane);
+        }
+        let mut o = Object::new(
+            Shape::Csg(Csg { op: CsgOp::Intersection, children, light_group: None, placement: None }),
+            Span::default(),
+        );
+        o.texture = Some(Arc::new(Default::default()));
+        o.apply(TransformOp::General, &t);
+        let p = scene_of(vec![o]);
+        let ray = Ray::new(origin * 4.0 - d * 10.0, d);
+        let item = &p.items[0];
+        if let Some(t) = crate::intersect::nearest_hit_of(&p, &item.node, &ray, 1e-6, &mut Scratch::default()) {
+            let (lo, hi) = item.bounds.expect("a bounded child bounds the intersection");
+            let x = ray.at(t);
+            let slack = 1e-9 * (1.0 + x.length());
+            prop_assert!(x.cmpge(lo - slack).all() && x.cmple(hi + slack).all(), "hit {} outside {:?}", x, (lo, hi));
+        }
+    }
+
+    #[test]
     fn colour_curves_round_trip(v in 0.0..1.0f32, g in 0.3..3.5f32) {
         for curve in [Curve::Neutral, Curve::Srgb, Curve::power(g)] {
             let back = curve.decode(curve.encode(v));
@@ -263,4 +298,52 @@ proptest! {
             prop_assert!((stored - expected).abs() <= 0.5 / step + 1e-6, "{v}: stored {stored}, encoded {expected}");
         }
     }
+}
+
+/// abyss.pov's hull pieces: a body minus three axis planes, then rotated.
+/// POV-Ray bounds the octant before the rotation (planes are turned around,
+/// not flagged, when inverted), so the box lies within the rotated octant's.
+#[test]
+fn a_rotated_difference_with_planes_keeps_the_box_of_its_octant() {
+    let plane = |normal: DVec3, inverted: bool| {
+        let mut p = leaf(Shape::Plane { normal, distance: 0.0 });
+        if inverted {
+            p.invert();
+        }
+        // A difference inverts its later children.
+        p.invert();
+        p
+    };
+    let children = vec![
+        leaf(Shape::Box {
+            min: DVec3::splat(-1.0),
+            max: DVec3::ONE,
+        }),
+        plane(DVec3::Y, false),
+        plane(DVec3::Z, true),
+        plane(DVec3::X, true),
+    ];
+    let mut o = Object::new(
+        Shape::Csg(Csg {
+            op: CsgOp::Intersection,
+            children,
+            light_group: None,
+            placement: None,
+        }),
+        Span::default(),
+    );
+    o.texture = Some(Arc::new(Default::default()));
+    let r = Transform::rotation(DVec3::new(0.0, -15.0, 0.0));
+    o.apply(TransformOp::Rotate(DVec3::new(0.0, -15.0, 0.0)), &r);
+    let (lo, hi) = scene_of(vec![o]).items[0].bounds.unwrap();
+    // The octant x < 0, y > 0, z < 0 of the cube, rotated.
+    let corners = (0..8).map(|k| {
+        let c = DVec3::new(-(k & 1) as f64, ((k >> 1) & 1) as f64, -((k >> 2) & 1) as f64);
+        r.point(c)
+    });
+    let (want_lo, want_hi) = corners.fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(a, b), c| {
+        (a.min(c), b.max(c))
+    });
+    assert!((lo - want_lo).abs().max_element() < 1e-5, "{lo} vs {want_lo}");
+    assert!((hi - want_hi).abs().max_element() < 1e-5, "{hi} vs {want_hi}");
 }

@@ -26,6 +26,11 @@ pub struct Csg {
     /// its objects, which see the scene's other lights only with
     /// `global_lights on`.
     pub light_group: Option<bool>,
+    /// The transformations applied to the CSG after it was written. POV-Ray
+    /// computes an intersection's box where it is written and transforms
+    /// that box afterwards, so a plane perpendicular to an axis there still
+    /// cuts the box after a rotation tilts it.
+    pub placement: Option<Box<Transform>>,
 }
 
 /// The geometry of an object.
@@ -410,6 +415,12 @@ impl Object {
         }
     }
 
+    /// Transforms the geometry only (not textures, clips or bounds), for
+    /// computing boxes in another frame.
+    pub fn transform_geometry(&mut self, t: &Transform) {
+        self.apply_geometry(TransformOp::General, t);
+    }
+
     fn compose(&mut self, t: &Transform) {
         self.transform = Some(Box::new(match &self.transform {
             Some(old) => old.then(t),
@@ -452,6 +463,10 @@ impl Object {
                 for c in &mut csg.children {
                     c.apply(op, t);
                 }
+                csg.placement = Some(Box::new(match &csg.placement {
+                    Some(p) => p.then(t),
+                    None => *t,
+                }));
             }
             Shape::Light(light) => light.transform(op, t),
             Shape::Triangle { points } => {

@@ -34,6 +34,7 @@ use std::sync::Arc;
 
 pub use basic::transform_box;
 pub use isosurface::{end_block, set_shadow_rays, start_block, BlockCache, ClipTest, IsoCache};
+pub use quadric::CRITICAL_LENGTH;
 
 /// Intersections closer than this are ignored (POV-Ray's `DEPTH_TOLERANCE`).
 pub const DEPTH_TOLERANCE: f64 = 1e-6;

@@ -71,7 +71,7 @@ impl Quadric {
 
 /// Boxes larger than this along any axis count as unbounded (POV-Ray's
 /// `CRITICAL_LENGTH`).
-const CRITICAL_LENGTH: f64 = 1e6;
+pub const CRITICAL_LENGTH: f64 = 1e6;
 
 impl Quadric {
     /// The box POV-Ray gives a clipped quadric: the clip box `(lo, hi)`,

@@ -494,6 +494,7 @@ impl Parser {
                 op,
                 children,
                 light_group,
+                placement: None,
             }),
             kw.span,
         );

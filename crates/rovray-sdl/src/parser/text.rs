@@ -68,6 +68,7 @@ impl Parser {
                 op: CsgOp::Union,
                 children,
                 light_group: None,
+                placement: None,
             }),
             kw.span,
         );

@@ -49,8 +49,8 @@ impl Comparator {
         [e(c.rgb.r), e(c.rgb.g), e(c.rgb.b), c.t]
     }
 
-    fn differ(&self, a: TraceColour, b: TraceColour) -> bool {
-        let (a, b) = (self.encode(a), self.encode(b));
+    /// Whether two encoded samples differ enough to supersample.
+    fn differ(&self, a: &[f32; 4], b: &[f32; 4]) -> bool {
         let d: f32 = (0..4).map(|i| (a[i] - b[i]).abs()).sum();
         d >= self.threshold
     }
@@ -129,29 +129,40 @@ fn method1(
     let fw = (r.width + 1) as usize;
     let idx = |x: i32, y: i32| ((y - r.top + 1) as usize) * fw + (x - r.left + 1) as usize;
     let mut px = vec![TraceColour::default(); fw * (r.height + 1) as usize];
+    // Each pixel's colour encoded once for the comparisons with its
+    // neighbours (again when supersampling changes it).
+    let mut enc = vec![[0.0f32; 4]; px.len()];
     let mut done = vec![false; px.len()];
     for x in r.left..r.left + r.width {
-        px[idx(x, r.top - 1)] = sample(x as f64, r.top as f64 - 1.0);
-        done[idx(x, r.top - 1)] = true;
+        let i = idx(x, r.top - 1);
+        px[i] = sample(x as f64, r.top as f64 - 1.0);
+        enc[i] = cmp.encode(px[i]);
+        done[i] = true;
     }
     for y in r.top..r.top + r.height {
-        px[idx(r.left - 1, y)] = sample(r.left as f64 - 1.0, y as f64);
-        done[idx(r.left - 1, y)] = true;
+        let i = idx(r.left - 1, y);
+        px[i] = sample(r.left as f64 - 1.0, y as f64);
+        enc[i] = cmp.encode(px[i]);
+        done[i] = true;
         for x in r.left..r.left + r.width {
             let (c, l, t) = (idx(x, y), idx(x - 1, y), idx(x, y - 1));
             px[c] = sample(x as f64, y as f64);
-            let left_diff = cmp.differ(px[l], px[c]);
-            let top_diff = cmp.differ(px[t], px[c]);
+            enc[c] = cmp.encode(px[c]);
+            let left_diff = cmp.differ(&enc[l], &enc[c]);
+            let top_diff = cmp.differ(&enc[t], &enc[c]);
             if left_diff && !done[l] {
                 px[l] = supersample(aa, x as f64 - 1.0, y as f64, px[l], sample);
+                enc[l] = cmp.encode(px[l]);
                 done[l] = true;
             }
             if top_diff && !done[t] {
                 px[t] = supersample(aa, x as f64, y as f64 - 1.0, px[t], sample);
+                enc[t] = cmp.encode(px[t]);
                 done[t] = true;
             }
             if left_diff || top_diff {
                 px[c] = supersample(aa, x as f64, y as f64, px[c], sample);
+                enc[c] = cmp.encode(px[c]);
                 done[c] = true;
             }
         }
@@ -169,17 +180,20 @@ fn method1(
 struct Subdivision {
     size: usize,
     colours: Vec<TraceColour>,
+    /// The colours encoded for comparison.
+    encoded: Vec<[f32; 4]>,
     sampled: Vec<bool>,
 }
 
 impl Subdivision {
-    fn set(&mut self, x: usize, y: usize, c: TraceColour) {
+    fn set(&mut self, x: usize, y: usize, c: TraceColour, e: [f32; 4]) {
         self.colours[x + y * self.size] = c;
+        self.encoded[x + y * self.size] = e;
         self.sampled[x + y * self.size] = true;
     }
 
-    fn get(&self, x: usize, y: usize) -> TraceColour {
-        self.colours[x + y * self.size]
+    fn get(&self, x: usize, y: usize) -> (TraceColour, &[f32; 4]) {
+        (self.colours[x + y * self.size], &self.encoded[x + y * self.size])
     }
 
     fn sampled(&self, x: usize, y: usize) -> bool {
@@ -195,10 +209,11 @@ fn method2(
 ) -> Vec<TraceColour> {
     let cw = (r.width + 1) as usize;
     let ci = |x: i32, y: i32| ((y - r.top) as usize) * cw + (x - r.left) as usize;
-    let mut corners = vec![TraceColour::default(); cw * (r.height + 1) as usize];
+    let mut corners = vec![(TraceColour::default(), [0.0f32; 4]); cw * (r.height + 1) as usize];
     for y in r.top..=r.top + r.height {
         for x in r.left..=r.left + r.width {
-            corners[ci(x, y)] = sample(x as f64 - 0.5, y as f64 - 0.5);
+            let c = sample(x as f64 - 0.5, y as f64 - 0.5);
+            corners[ci(x, y)] = (c, cmp.encode(c));
         }
     }
     let sub = 1usize << aa.depth;
@@ -206,16 +221,22 @@ fn method2(
     let mut buf = Subdivision {
         size: sub + 1,
         colours: vec![TraceColour::default(); (sub + 1) * (sub + 1)],
+        encoded: vec![[0.0; 4]; (sub + 1) * (sub + 1)],
         sampled: vec![false; (sub + 1) * (sub + 1)],
     };
     let mut out = Vec::with_capacity((r.width * r.height) as usize);
     for y in r.top..r.top + r.height {
         for x in r.left..r.left + r.width {
             buf.sampled.iter_mut().for_each(|s| *s = false);
-            buf.set(0, 0, corners[ci(x, y)]);
-            buf.set(0, sub, corners[ci(x, y + 1)]);
-            buf.set(sub, 0, corners[ci(x + 1, y)]);
-            buf.set(sub, sub, corners[ci(x + 1, y + 1)]);
+            for (bx, by, cx, cy) in [
+                (0, 0, x, y),
+                (0, sub, x, y + 1),
+                (sub, 0, x + 1, y),
+                (sub, sub, x + 1, y + 1),
+            ] {
+                let (c, e) = corners[ci(cx, cy)];
+                buf.set(bx, by, c, e);
+            }
             let level = aa.depth as i32 - 1;
             out.push(subdivide(
                 cmp,
@@ -247,17 +268,17 @@ fn subdivide(
     level: i32,
     sample: &mut dyn FnMut(f64, f64) -> TraceColour,
 ) -> TraceColour {
-    let c00 = buf.get(bx, by);
-    let c02 = buf.get(bx, by + step);
-    let c20 = buf.get(bx + step, by);
-    let c22 = buf.get(bx + step, by + step);
+    let (c00, e00) = buf.get(bx, by);
+    let (c02, e02) = buf.get(bx, by + step);
+    let (c20, e20) = buf.get(bx + step, by);
+    let (c22, e22) = buf.get(bx + step, by + step);
     let split = level > 0
-        && (cmp.differ(c00, c02)
-            || cmp.differ(c00, c20)
-            || cmp.differ(c00, c22)
-            || cmp.differ(c02, c20)
-            || cmp.differ(c02, c22)
-            || cmp.differ(c20, c22));
+        && (cmp.differ(e00, e02)
+            || cmp.differ(e00, e20)
+            || cmp.differ(e00, e22)
+            || cmp.differ(e02, e20)
+            || cmp.differ(e02, e22)
+            || cmp.differ(e20, e22));
     if !split {
         return scale(add(add(add(c00, c02), c20), c22), 4.0);
     }
@@ -270,7 +291,7 @@ fn subdivide(
             } else {
                 sample(sx, sy)
             };
-            buf.set(bx, by, c);
+            buf.set(bx, by, c, cmp.encode(c));
         }
     };
     at(bx, by + half, x - d, y, buf);

@@ -30,10 +30,20 @@ struct BvhNode {
     count: u32,
 }
 
+/// The boxes of an inner node's two children, axis by axis, so that one
+/// ray meets both in the same two-lane operations.
+#[derive(Clone, Copy, Debug, Default)]
+struct ChildBoxes {
+    lo: [[f64; 2]; 3],
+    hi: [[f64; 2]; 3],
+}
+
 /// The hierarchy.
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
     nodes: Vec<BvhNode>,
+    /// For each inner node, its children's boxes (unused for leaves).
+    children: Vec<ChildBoxes>,
     order: Vec<u32>,
 }
 
@@ -44,15 +54,54 @@ pub struct BoxRay {
     pub origin: DVec3,
     /// Component-wise reciprocal direction.
     pub inv_dir: DVec3,
+    /// Some direction component is zero: its slab test may give 0 × ∞,
+    /// which [`BoxRay::entry`]'s `min` and `max` resolve their own way.
+    axis_parallel: bool,
 }
 
 impl BoxRay {
     /// Prepares a ray with this origin and direction.
     pub fn new(origin: DVec3, direction: DVec3) -> Self {
+        let inv_dir = direction.recip();
         BoxRay {
             origin,
-            inv_dir: direction.recip(),
+            inv_dir,
+            axis_parallel: !inv_dir.is_finite(),
         }
+    }
+
+    /// Where the ray enters each of two child boxes before `max_t`, exactly
+    /// as [`BoxRay::entry`] finds it; `f64::INFINITY` where it misses.
+    #[inline(always)]
+    fn entries(&self, c: &ChildBoxes, max_t: f64) -> [f64; 2] {
+        if self.axis_parallel {
+            let lane = |k: usize| {
+                let lo = DVec3::new(c.lo[0][k], c.lo[1][k], c.lo[2][k]);
+                let hi = DVec3::new(c.hi[0][k], c.hi[1][k], c.hi[2][k]);
+                self.entry(lo, hi, max_t).unwrap_or(f64::INFINITY)
+            };
+            return [lane(0), lane(1)];
+        }
+        // With every inverse finite no NaN can arise, so plain comparisons
+        // (one two-lane instruction each) give what `min` and `max` give.
+        let o = self.origin.to_array();
+        let inv = self.inv_dir.to_array();
+        let mut near = [0.0f64; 2];
+        let mut far = [max_t; 2];
+        for axis in 0..3 {
+            for lane in 0..2 {
+                let t1 = (c.lo[axis][lane] - o[axis]) * inv[axis];
+                let t2 = (c.hi[axis][lane] - o[axis]) * inv[axis];
+                let (lo, hi) = if t1 < t2 { (t1, t2) } else { (t2, t1) };
+                near[lane] = if near[lane] > lo { near[lane] } else { lo };
+                far[lane] = if far[lane] < hi { far[lane] } else { hi };
+            }
+        }
+        let hit = |lane: usize| near[lane] <= far[lane] * (1.0 + 1e-9) + 1e-9;
+        [
+            if hit(0) { near[0] } else { f64::INFINITY },
+            if hit(1) { near[1] } else { f64::INFINITY },
+        ]
     }
 
     /// Distance at which the ray enters the box, if it meets it before
@@ -101,10 +150,23 @@ impl Bvh {
             return Bvh::default();
         }
         let tree = build_range(boxes, &mut order, 0, 0);
-        Bvh {
-            nodes: tree.nodes,
-            order,
-        }
+        let nodes = tree.nodes;
+        let children = (0..nodes.len())
+            .map(|i| {
+                let n = &nodes[i];
+                if n.count > 0 {
+                    return ChildBoxes::default();
+                }
+                let (a, b) = (&nodes[i + 1], &nodes[n.first as usize]);
+                let mut c = ChildBoxes::default();
+                for axis in 0..3 {
+                    c.lo[axis] = [a.lo[axis], b.lo[axis]];
+                    c.hi[axis] = [a.hi[axis], b.hi[axis]];
+                }
+                c
+            })
+            .collect();
+        Bvh { nodes, children, order }
     }
 
     /// Replaces every item index `i` by `ids[i]` (the tree was built over
@@ -118,7 +180,8 @@ impl Bvh {
     /// Calls `visit(item, limit)` for every item whose box the ray may meet
     /// before `limit`, nearer boxes first; `visit` returns the new limit
     /// (a negative limit ends the walk). `stack` is scratch space reused
-    /// between rays, so that no ray allocates or clears memory.
+    /// between rays, so that no ray allocates or clears memory; the walk
+    /// goes on into the nearer child directly and keeps only farther ones.
     #[inline]
     pub fn traverse(
         &self,
@@ -135,39 +198,46 @@ impl Bvh {
             return;
         }
         stack.clear();
-        stack.push((0, 0.0));
-        while let Some((index, near)) = stack.pop() {
-            if near > limit {
-                continue;
-            }
-            let node = &self.nodes[index as usize];
-            if node.count > 0 {
-                for &item in &self.order[node.first as usize..(node.first + node.count) as usize] {
-                    limit = visit(item, limit);
-                    if limit < 0.0 {
-                        return;
+        let (mut index, mut near) = (0u32, 0.0);
+        loop {
+            if near <= limit {
+                let node = &self.nodes[index as usize];
+                if node.count == 0 {
+                    let (a, b) = (index + 1, node.first);
+                    let [ta, tb] = ray.entries(&self.children[index as usize], limit);
+                    match (ta < f64::INFINITY, tb < f64::INFINITY) {
+                        (true, true) => {
+                            let (first, second) = if ta <= tb {
+                                ((a, ta), (b, tb))
+                            } else {
+                                ((b, tb), (a, ta))
+                            };
+                            stack.push(second);
+                            (index, near) = first;
+                            continue;
+                        }
+                        (true, false) => {
+                            (index, near) = (a, ta);
+                            continue;
+                        }
+                        (false, true) => {
+                            (index, near) = (b, tb);
+                            continue;
+                        }
+                        (false, false) => {}
+                    }
+                } else {
+                    for &item in &self.order[node.first as usize..(node.first + node.count) as usize] {
+                        limit = visit(item, limit);
+                        if limit < 0.0 {
+                            return;
+                        }
                     }
                 }
-                continue;
             }
-            let (a, b) = (index + 1, node.first);
-            let na = &self.nodes[a as usize];
-            let nb = &self.nodes[b as usize];
-            let ta = ray.entry(na.lo, na.hi, limit);
-            let tb = ray.entry(nb.lo, nb.hi, limit);
-            match (ta, tb) {
-                (Some(ta), Some(tb)) => {
-                    let (first, second) = if ta <= tb {
-                        ((a, ta), (b, tb))
-                    } else {
-                        ((b, tb), (a, ta))
-                    };
-                    stack.push(second);
-                    stack.push(first);
-                }
-                (Some(t), None) => stack.push((a, t)),
-                (None, Some(t)) => stack.push((b, t)),
-                (None, None) => {}
+            match stack.pop() {
+                Some(next) => (index, near) = next,
+                None => return,
             }
         }
     }
@@ -334,6 +404,46 @@ mod tests {
                 (c - 0.5, c + 0.5)
             })
             .collect()
+    }
+
+    #[test]
+    fn paired_child_tests_agree_with_the_single_box_test() {
+        // Two-lane tests of a node's children give exactly what `entry`
+        // gives, axis-parallel rays in a box's face plane (0 × ∞) included.
+        let boxes = [
+            (DVec3::new(0.0, -1.0, 2.0), DVec3::new(1.0, 1.0, 3.0)),
+            (DVec3::new(-2.0, 0.0, 1.0), DVec3::new(0.0, 0.5, 4.0)),
+        ];
+        let mut c = ChildBoxes::default();
+        for axis in 0..3 {
+            c.lo[axis] = [boxes[0].0[axis], boxes[1].0[axis]];
+            c.hi[axis] = [boxes[0].1[axis], boxes[1].1[axis]];
+        }
+        let mut rays = vec![
+            (DVec3::new(0.0, 0.0, -5.0), DVec3::Z),
+            (DVec3::new(0.0, 0.5, 0.0), DVec3::Z),
+            (DVec3::new(1.0, 0.0, 0.0), DVec3::Z),
+            (DVec3::new(-3.0, 0.0, 2.5), DVec3::X),
+            (DVec3::new(0.5, 5.0, 2.5), -DVec3::Y),
+        ];
+        for k in 0..200 {
+            let f = k as f64;
+            let o = DVec3::new(
+                (f * 0.37).sin() * 4.0,
+                (f * 0.71).cos() * 4.0,
+                (f * 0.13).sin() * 6.0 - 2.0,
+            );
+            let d = DVec3::new((f * 1.3).cos(), (f * 0.9).sin(), (f * 0.4).cos()).normalize();
+            rays.push((o, d));
+        }
+        for (o, d) in rays {
+            let ray = BoxRay::new(o, d);
+            for max_t in [f64::INFINITY, 3.0] {
+                let want = boxes.map(|(lo, hi)| ray.entry(lo, hi, max_t).unwrap_or(f64::INFINITY));
+                let got = ray.entries(&c, max_t);
+                assert_eq!(got, want, "{o} {d} to {max_t}");
+            }
+        }
     }
 
     #[test]

@@ -190,15 +190,36 @@ pub fn dnoise(p: DVec3) -> DVec3 {
         (h10, iz1, x.s * y.t * z.s, DVec3::new(x.g, y.f, z.g)),
         (h00, iz1, x.t * y.t * z.s, DVec3::new(x.f, y.f, z.g)),
     ];
-    let mut r = DVec3::ZERO;
+    // x and y side by side, each lane in the scalar term's order.
+    let mut xy = [0.0f64; 2];
+    let mut z = 0.0;
     for (hash, kz, w, d) in corners {
-        let v = values_at(h(hash ^ kz));
-        r.x += term(&v[0..4], w, d);
-        r.y += term(&v[4..8], w, d);
-        r.z += term(&v[8..12], w, d);
+        let k = h(hash ^ kz) & 255;
+        let pair = &XY_VALUES[k];
+        for lane in 0..2 {
+            xy[lane] += w * (pair[0][lane] * 0.5 + pair[1][lane] * d.x + pair[2][lane] * d.y + pair[3][lane] * d.z);
+        }
+        z += term(&VALUES[k + 8..k + 12], w, d);
     }
-    r
+    DVec3::new(xy[0], xy[1], z)
 }
+
+/// For each hash `k`, the values of the x term (`V[k..k+4]`) and the y term
+/// (`V[k+4..k+8]`) paired, so that both terms of a corner take the same
+/// two-lane operations.
+static XY_VALUES: [[[f64; 2]; 4]; 256] = {
+    let mut t = [[[0.0; 2]; 4]; 256];
+    let mut k = 0;
+    while k < 256 {
+        let mut i = 0;
+        while i < 4 {
+            t[k][i] = [VALUES[k + i], VALUES[k + 4 + i]];
+            i += 1;
+        }
+        k += 1;
+    }
+    t
+};
 
 /// Scalar turbulence (marble, agate, fog, irid).
 pub fn turbulence(p: DVec3, t: &Turbulence, gen: u8) -> f64 {

@@ -263,11 +263,18 @@ fn difficult_coeffs(n: usize, x: &[f64]) -> bool {
     x[..=n].iter().any(|&v| v != 0.0 && (biggest / v).abs() > FUDGE_FACTOR1)
 }
 
-/// A polynomial with ascending coefficients (constant first).
-#[derive(Clone)]
+/// A polynomial with ascending coefficients (constant first), held in
+/// place so that building a Sturm sequence allocates nothing.
+#[derive(Clone, Copy)]
 struct Poly {
     ord: usize,
-    coef: Vec<f64>,
+    coef: [f64; MAX_ROOTS],
+}
+
+thread_local! {
+    /// The Sturm sequence of the polynomial being solved, kept per thread
+    /// between solves.
+    static STURM: std::cell::RefCell<Vec<Poly>> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
 impl Poly {
@@ -282,7 +289,7 @@ impl Poly {
 
 /// Remainder of `u / v` (v's leading coefficient is ±1), trimmed.
 fn modp(u: &Poly, v: &Poly) -> Poly {
-    let mut r = u.clone();
+    let mut r = *u;
     if u.ord < v.ord {
         return r;
     }
@@ -313,12 +320,13 @@ fn modp(u: &Poly, v: &Poly) -> Poly {
     r
 }
 
-fn build_sturm(ord: usize, s0: Poly) -> Vec<Poly> {
-    let mut seq = vec![s0];
+fn build_sturm(ord: usize, s0: Poly, seq: &mut Vec<Poly>) {
+    seq.clear();
+    seq.push(s0);
     let f = (seq[0].coef[ord] * ord as f64).abs();
     let mut s1 = Poly {
         ord: ord - 1,
-        coef: vec![0.0; ord + 1],
+        coef: [0.0; MAX_ROOTS],
     };
     for i in 1..=ord {
         s1.coef[i - 1] = (seq[0].coef[i] * i as f64) / f;
@@ -336,7 +344,7 @@ fn build_sturm(ord: usize, s0: Poly) -> Vec<Poly> {
         } else {
             r.coef[0] = -r.coef[0];
             seq.push(r);
-            return seq;
+            return;
         }
     }
 }
@@ -482,14 +490,19 @@ fn sbisect(seq: &[Poly], mut min: f64, mut max: f64, mut atmin: i64, mut atmax: 
 
 /// The Sturm-sequence solver: roots in [0, 1e7], increasing.
 fn polysolve(order: usize, c: &[f64]) -> Roots {
+    STURM.with_borrow_mut(|seq| polysolve_in(order, c, seq))
+}
+
+fn polysolve_in(order: usize, c: &[f64], seq: &mut Vec<Poly>) -> Roots {
     let mut s0 = Poly {
         ord: order,
-        coef: vec![0.0; order + 1],
+        coef: [0.0; MAX_ROOTS],
     };
     for i in 0..=order {
         s0.coef[order - i] = c[i] / c[0];
     }
-    let seq = build_sturm(order, s0);
+    build_sturm(order, s0, seq);
+    let seq = &seq[..];
     let at_inf = changes(seq.iter().map(|p| p.coef[p.ord]));
     let at_zero = changes(seq.iter().map(|p| p.coef[0]));
     if at_zero - at_inf == 0 {

@@ -170,16 +170,19 @@ impl Transform {
     }
 
     /// Maps a point local → world.
+    #[inline]
     pub fn point(&self, p: DVec3) -> DVec3 {
         self.matrix.transform_point3(p)
     }
 
     /// Maps a direction local → world.
+    #[inline]
     pub fn direction(&self, d: DVec3) -> DVec3 {
         self.matrix.transform_vector3(d)
     }
 
     /// Maps a surface normal local → world (inverse transpose), unnormalised.
+    #[inline]
     pub fn normal(&self, n: DVec3) -> DVec3 {
         let m = &self.inverse;
         DVec3::new(
@@ -190,16 +193,19 @@ impl Transform {
     }
 
     /// Maps a point world → local.
+    #[inline]
     pub fn inverse_point(&self, p: DVec3) -> DVec3 {
         self.inverse.transform_point3(p)
     }
 
     /// Maps a direction world → local.
+    #[inline]
     pub fn inverse_direction(&self, d: DVec3) -> DVec3 {
         self.inverse.transform_vector3(d)
     }
 
     /// Maps a normal world → local (transpose of the forward matrix).
+    #[inline]
     pub fn inverse_normal(&self, n: DVec3) -> DVec3 {
         let m = &self.matrix;
         DVec3::new(

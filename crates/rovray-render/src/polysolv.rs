@@ -508,13 +508,13 @@ fn polysolve_in(order: usize, c: &[f64], seq: &mut Vec<Poly>) -> Roots {
     if at_zero - at_inf == 0 {
         return Roots::new();
     }
-    let atmin = num_changes(&seq, 0.0);
-    let atmax = num_changes(&seq, MAX_DISTANCE);
+    let atmin = num_changes(seq, 0.0);
+    let atmax = num_changes(seq, MAX_DISTANCE);
     if atmin - atmax == 0 {
         return Roots::new();
     }
     let mut out = Roots::new();
-    sbisect(&seq, 0.0, MAX_DISTANCE, atmin, atmax, &mut out);
+    sbisect(seq, 0.0, MAX_DISTANCE, atmin, atmax, &mut out);
     out
 }
 

@@ -38,6 +38,9 @@ struct Config {
     corpus: bool,
     generated: bool,
     parse: bool,
+    /// Wall-time pairs per scene (rovray then POV-Ray, alternating); the
+    /// fastest run of each renderer is kept.
+    repeat: usize,
 }
 
 /// What one run of a renderer cost.
@@ -60,7 +63,7 @@ struct Row {
 
 fn usage() -> ! {
     eprintln!(
-        "usage: bench [--rovray PATH] [--size WxH] [--aa T] [--filter TEXT] [--limit N] [--markdown FILE] [--no-corpus] [--no-generated]\n       bench --parse [--rovray PATH] [--markdown FILE]"
+        "usage: bench [--rovray PATH] [--size WxH] [--aa T] [--filter TEXT] [--limit N] [--markdown FILE] [--repeat N] [--no-corpus] [--no-generated]\n       bench --parse [--rovray PATH] [--markdown FILE]"
     );
     std::process::exit(2)
 }
@@ -77,6 +80,7 @@ fn config() -> Config {
         corpus: true,
         generated: true,
         parse: false,
+        repeat: 1,
     };
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mut i = 0;
@@ -113,6 +117,7 @@ fn config() -> Config {
             "--filter" => c.filter = Some(val),
             "--limit" => c.limit = val.parse().unwrap_or_else(|_| usage()),
             "--markdown" => c.markdown = Some(PathBuf::from(val)),
+            "--repeat" => c.repeat = val.parse().ok().filter(|&n| n >= 1).unwrap_or_else(|| usage()),
             _ => usage(),
         }
         i += 2;
@@ -359,13 +364,30 @@ fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
         }
     }
     let render_phase = two.zip(one);
-    let (povray, _) = measure(
-        Command::new("povray")
-            .args(&common)
-            .args(["-D", "+L/usr/share/povray-3.7/include"])
-            .arg(format!("+O{}", work.join("pov.png").display()))
-            .current_dir(dir),
-    );
+    let povray_run = || {
+        measure(
+            Command::new("povray")
+                .args(&common)
+                .args(["-D", "+L/usr/share/povray-3.7/include"])
+                .arg(format!("+O{}", work.join("pov.png").display()))
+                .current_dir(dir),
+        )
+        .0
+    };
+    let mut povray = povray_run();
+    let mut rovray = rovray;
+    // Further pairs, alternating, on a machine whose other tenants slow
+    // single runs by tens of percent: the fastest of each renderer counts.
+    for _ in 1..c.repeat {
+        let (again, _) = measure(
+            Command::new(&c.rovray)
+                .args(&common)
+                .arg(format!("+O{}", work.join("rov.png").display()))
+                .current_dir(dir),
+        );
+        rovray = faster(rovray, again);
+        povray = faster(povray, povray_run());
+    }
     let shown = scene
         .strip_prefix("/usr/share/povray-3.7/scenes")
         .unwrap_or(scene)
@@ -382,6 +404,22 @@ fn run_scene(c: &Config, scene: &Path, work: &Path) -> Row {
 
 /// Render phases shorter than this (seconds) are measured three times.
 const SHORT_RENDER: f64 = 1.0;
+
+/// The faster of two runs (a failed run only when both failed).
+fn faster(a: Cost, b: Cost) -> Cost {
+    match (a.ok, b.ok) {
+        (true, true) if b.seconds < a.seconds => Cost {
+            peak_kib: a.peak_kib.max(b.peak_kib),
+            ..b
+        },
+        (true, true) => Cost {
+            peak_kib: a.peak_kib.max(b.peak_kib),
+            ..a
+        },
+        (false, true) => b,
+        _ => a,
+    }
+}
 
 /// The smaller of two optional times.
 fn best(a: Option<f64>, b: Option<f64>) -> Option<f64> {
@@ -496,12 +534,13 @@ fn main() {
     println!("render phase, 1 thread / 2 threads: median {median_speedup:.2}, least {least_speedup:.2}");
     if let Some(md) = &c.markdown {
         let mut s = format!(
-            "Size {}x{}, `+A{}`; {} scenes; ratio rovray/POV-Ray: median **{med:.3}**, geometric mean **{geomean:.3}**, \
+            "Size {}x{}, `+A{}`, fastest of {} alternating runs each; {} scenes; ratio rovray/POV-Ray: median **{med:.3}**, geometric mean **{geomean:.3}**, \
              scenes slower than POV-Ray: **{slower}**. rovray's render phase, 1 thread / 2 threads: median \
              **{median_speedup:.2}**, least **{least_speedup:.2}**.\n\n| scene | rovray s | POV-Ray s | ratio | rovray MiB | POV-Ray MiB | rovray Mrays/s | render 1T/2T |\n|---|---|---|---|---|---|---|---|\n",
             c.size.0,
             c.size.1,
             c.aa,
+            c.repeat,
             ratios.len()
         );
         for r in &rows {

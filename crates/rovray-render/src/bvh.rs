@@ -124,8 +124,7 @@ fn surface_area(lo: DVec3, hi: DVec3) -> f64 {
     2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)
 }
 
-/// A box's centre, which the splits sort by (recomputed rather than
-/// stored, to keep big builds small).
+/// A box's centre, which the splits sort by.
 #[inline]
 fn centroid(b: Aabb) -> DVec3 {
     (b.0 + b.1) * 0.5
@@ -137,9 +136,43 @@ fn union(a: Aabb, b: Aabb) -> Aabb {
 
 const EMPTY: Aabb = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
 
-/// A subtree built on its own, with node links relative to its first node.
-struct Subtree {
-    nodes: Vec<BvhNode>,
+/// What the build reads of each item: its box and that box's centre
+/// (computed once, not at every level).
+struct Items<'a> {
+    boxes: &'a [Aabb],
+    centres: Vec<DVec3>,
+}
+
+/// The box around a range's items and the box around their centres.
+#[derive(Clone, Copy)]
+struct Extent {
+    bounds: Aabb,
+    centres: Aabb,
+}
+
+impl Extent {
+    fn of(items: &Items, order: &[u32]) -> Extent {
+        order.iter().fold(
+            Extent {
+                bounds: EMPTY,
+                centres: EMPTY,
+            },
+            |acc, &i| {
+                let c = items.centres[i as usize];
+                Extent {
+                    bounds: union(acc.bounds, items.boxes[i as usize]),
+                    centres: union(acc.centres, (c, c)),
+                }
+            },
+        )
+    }
+
+    fn union(self, o: Extent) -> Extent {
+        Extent {
+            bounds: union(self.bounds, o.bounds),
+            centres: union(self.centres, o.centres),
+        }
+    }
 }
 
 impl Bvh {
@@ -149,8 +182,13 @@ impl Bvh {
         if boxes.is_empty() {
             return Bvh::default();
         }
-        let tree = build_range(boxes, &mut order, 0, 0);
-        let nodes = tree.nodes;
+        let items = Items {
+            boxes,
+            centres: boxes.iter().map(|&b| centroid(b)).collect(),
+        };
+        let extent = Extent::of(&items, &order);
+        let mut nodes = Vec::new();
+        build_range(&items, &mut order, 0, 0, extent, &mut nodes);
         let children = (0..nodes.len())
             .map(|i| {
                 let n = &nodes[i];
@@ -269,88 +307,112 @@ impl Bvh {
     }
 }
 
-/// Builds the subtree over `order[..]` (whose items start at `offset` in
-/// the full order) at `depth`.
-fn build_range(boxes: &[Aabb], order: &mut [u32], offset: usize, depth: usize) -> Subtree {
-    let bounds = order.iter().fold(EMPTY, |acc, &i| union(acc, boxes[i as usize]));
-    let leaf = |order: &[u32]| Subtree {
-        nodes: vec![BvhNode {
-            lo: bounds.0,
-            hi: bounds.1,
-            first: offset as u32,
-            count: order.len() as u32,
-        }],
-    };
+/// Appends the subtree over `order[..]` (whose items start at `offset` in
+/// the full order, at `depth`, with this extent) to `nodes`, links being
+/// indices into `nodes`. Big halves build on two threads, the second into
+/// a list of its own that is then moved in behind the first.
+fn build_range(
+    items: &Items,
+    order: &mut [u32],
+    offset: usize,
+    depth: usize,
+    extent: Extent,
+    nodes: &mut Vec<BvhNode>,
+) {
     let n = order.len();
+    let leaf = |nodes: &mut Vec<BvhNode>| {
+        nodes.push(BvhNode {
+            lo: extent.bounds.0,
+            hi: extent.bounds.1,
+            first: offset as u32,
+            count: n as u32,
+        })
+    };
     if n <= MAX_LEAF || depth + 2 >= MAX_DEPTH {
-        return leaf(order);
+        return leaf(nodes);
     }
-    let Some(mid) = split(boxes, order, bounds) else {
-        return leaf(order);
+    let Some((mid, left_extent, right_extent)) = split(items, order, extent) else {
+        return leaf(nodes);
     };
-    let (left, right) = order.split_at_mut(mid);
-    let (l, r) = if n >= PARALLEL_BUILD {
-        rayon::join(
-            || build_range(boxes, left, offset, depth + 1),
-            || build_range(boxes, right, offset + mid, depth + 1),
-        )
-    } else {
-        (
-            build_range(boxes, left, offset, depth + 1),
-            build_range(boxes, right, offset + mid, depth + 1),
-        )
-    };
-    let mut nodes = Vec::with_capacity(1 + l.nodes.len() + r.nodes.len());
-    let right_index = 1 + l.nodes.len() as u32;
+    let at = nodes.len();
     nodes.push(BvhNode {
-        lo: bounds.0,
-        hi: bounds.1,
-        first: right_index,
+        lo: extent.bounds.0,
+        hi: extent.bounds.1,
+        first: 0,
         count: 0,
     });
-    relocate(&mut nodes, l.nodes, 1);
-    relocate(&mut nodes, r.nodes, right_index);
-    Subtree { nodes }
+    let (left, right) = order.split_at_mut(mid);
+    if n >= PARALLEL_BUILD {
+        let ((), right_nodes) = rayon::join(
+            || build_range(items, left, offset, depth + 1, left_extent, nodes),
+            || {
+                let mut sub = Vec::new();
+                build_range(items, right, offset + mid, depth + 1, right_extent, &mut sub);
+                sub
+            },
+        );
+        let base = nodes.len() as u32;
+        nodes[at].first = base;
+        nodes.extend(right_nodes.into_iter().map(|mut node| {
+            if node.count == 0 {
+                node.first += base;
+            }
+            node
+        }));
+    } else {
+        build_range(items, left, offset, depth + 1, left_extent, nodes);
+        nodes[at].first = nodes.len() as u32;
+        build_range(items, right, offset + mid, depth + 1, right_extent, nodes);
+    }
 }
 
-/// Appends a subtree's nodes, shifting its inner links by `base`.
-fn relocate(nodes: &mut Vec<BvhNode>, sub: Vec<BvhNode>, base: u32) {
-    nodes.extend(sub.into_iter().map(|mut n| {
-        if n.count == 0 {
-            n.first += base;
-        }
-        n
-    }));
+/// One centroid bin of a split search.
+#[derive(Clone, Copy)]
+struct Bin {
+    count: usize,
+    extent: Extent,
 }
 
 /// Partitions `order` by the best binned SAH split; returns the size of
-/// the first part, or None when keeping a leaf is cheaper.
-fn split(boxes: &[Aabb], order: &mut [u32], bounds: Aabb) -> Option<usize> {
-    let (clo, chi) = order.iter().fold(EMPTY, |acc, &i| {
-        let c = centroid(boxes[i as usize]);
-        (acc.0.min(c), acc.1.max(c))
-    });
-    let extent = chi - clo;
-    let axis = if extent.x >= extent.y && extent.x >= extent.z {
+/// the first part and both parts' extents, or None when keeping a leaf is
+/// cheaper. The parts' extents are unions of their bins', which equal the
+/// unions of their items' (`min` and `max` are exact; boxes holding NaN,
+/// which no bounded object has, may come out otherwise).
+fn split(items: &Items, order: &mut [u32], extent: Extent) -> Option<(usize, Extent, Extent)> {
+    let (clo, chi) = extent.centres;
+    let c = chi - clo;
+    let axis = if c.x >= c.y && c.x >= c.z {
         0
-    } else if extent.y >= extent.z {
+    } else if c.y >= c.z {
         1
     } else {
         2
     };
     let n = order.len();
-    if extent[axis] <= 0.0 {
+    if c[axis] <= 0.0 {
         // Every centroid in one place: split in the middle of the list.
-        return (n > MAX_LEAF * 4).then_some(n / 2);
+        if n <= MAX_LEAF * 4 {
+            return None;
+        }
+        let mid = n / 2;
+        return Some((mid, Extent::of(items, &order[..mid]), Extent::of(items, &order[mid..])));
     }
-    let scale = BINS as f64 / extent[axis];
-    let bin_of = |i: u32| (((centroid(boxes[i as usize])[axis] - clo[axis]) * scale) as usize).min(BINS - 1);
-    let mut counts = [0usize; BINS];
-    let mut bin_boxes = [EMPTY; BINS];
+    let scale = BINS as f64 / c[axis];
+    // Through i32, whose conversion is cheaper, to the same bin as
+    // `(x as usize).min(BINS - 1)` for every x (NaN and negatives give 0).
+    let bin_of =
+        |i: u32| (((items.centres[i as usize][axis] - clo[axis]) * scale) as i32).clamp(0, BINS as i32 - 1) as usize;
+    let none = Extent {
+        bounds: EMPTY,
+        centres: EMPTY,
+    };
+    let mut bins = [Bin { count: 0, extent: none }; BINS];
     for &i in order.iter() {
-        let b = bin_of(i);
-        counts[b] += 1;
-        bin_boxes[b] = union(bin_boxes[b], boxes[i as usize]);
+        let bin = &mut bins[bin_of(i)];
+        let centre = items.centres[i as usize];
+        bin.count += 1;
+        bin.extent.bounds = union(bin.extent.bounds, items.boxes[i as usize]);
+        bin.extent.centres = union(bin.extent.centres, (centre, centre));
     }
     // Cost of splitting after bin k: sweep from the left and the right.
     let mut left_area = [0.0; BINS];
@@ -358,8 +420,8 @@ fn split(boxes: &[Aabb], order: &mut [u32], bounds: Aabb) -> Option<usize> {
     let mut acc = EMPTY;
     let mut count = 0;
     for k in 0..BINS {
-        acc = union(acc, bin_boxes[k]);
-        count += counts[k];
+        acc = union(acc, bins[k].extent.bounds);
+        count += bins[k].count;
         left_area[k] = surface_area(acc.0, acc.1);
         left_count[k] = count;
     }
@@ -367,26 +429,36 @@ fn split(boxes: &[Aabb], order: &mut [u32], bounds: Aabb) -> Option<usize> {
     let mut acc = EMPTY;
     let mut count = 0;
     for k in (1..BINS).rev() {
-        acc = union(acc, bin_boxes[k]);
-        count += counts[k];
+        acc = union(acc, bins[k].extent.bounds);
+        count += bins[k].count;
         let cost = left_area[k - 1] * left_count[k - 1] as f64 + surface_area(acc.0, acc.1) * count as f64;
         if left_count[k - 1] > 0 && count > 0 && best.is_none_or(|(c, _)| cost < c) {
             best = Some((cost, k));
         }
     }
     let (cost, k) = best?;
-    let area = surface_area(bounds.0, bounds.1);
+    let area = surface_area(extent.bounds.0, extent.bounds.1);
     let leaf_cost = n as f64;
     let split_cost = TRAVERSAL_COST + if area > 0.0 { cost / area } else { leaf_cost };
     if split_cost >= leaf_cost && n <= MAX_LEAF * 4 {
         return None;
     }
     // Stable partition keeps equal items in their original order.
-    let (mut a, mut b): (Vec<u32>, Vec<u32>) = order.iter().partition(|&&i| bin_of(i) < k);
-    let mid = a.len();
-    a.append(&mut b);
-    order.copy_from_slice(&a);
-    Some(mid)
+    let mid = left_count[k - 1];
+    let mut second = Vec::with_capacity(n - mid);
+    let mut w = 0;
+    for r in 0..n {
+        let i = order[r];
+        if bin_of(i) < k {
+            order[w] = i;
+            w += 1;
+        } else {
+            second.push(i);
+        }
+    }
+    order[mid..].copy_from_slice(&second);
+    let gather = |bins: &[Bin]| bins.iter().fold(none, |acc, b| acc.union(b.extent));
+    Some((mid, gather(&bins[..k]), gather(&bins[k..])))
 }
 
 #[cfg(test)]
@@ -506,6 +578,121 @@ mod tests {
         bvh.containing(DVec3::new(3.2, 2.9, 0.0), |i| seen.push(i));
         assert!(seen.contains(&(1 + 17)));
         assert!(seen.len() <= MAX_LEAF * 2, "{seen:?}");
+    }
+
+    /// The build as first written: every level recomputes its boxes and
+    /// centres from the items and each subtree gets its own node list.
+    fn reference_build(boxes: &[Aabb]) -> (Vec<BvhNode>, Vec<u32>) {
+        fn range(boxes: &[Aabb], order: &mut [u32], offset: usize, depth: usize) -> Vec<BvhNode> {
+            let bounds = order.iter().fold(EMPTY, |acc, &i| union(acc, boxes[i as usize]));
+            let leaf = vec![BvhNode {
+                lo: bounds.0,
+                hi: bounds.1,
+                first: offset as u32,
+                count: order.len() as u32,
+            }];
+            let n = order.len();
+            if n <= MAX_LEAF || depth + 2 >= MAX_DEPTH {
+                return leaf;
+            }
+            let (clo, chi) = order.iter().fold(EMPTY, |acc, &i| {
+                let c = centroid(boxes[i as usize]);
+                (acc.0.min(c), acc.1.max(c))
+            });
+            let e = chi - clo;
+            let axis = if e.x >= e.y && e.x >= e.z {
+                0
+            } else if e.y >= e.z {
+                1
+            } else {
+                2
+            };
+            let mid = if e[axis] <= 0.0 {
+                if n <= MAX_LEAF * 4 {
+                    return leaf;
+                }
+                n / 2
+            } else {
+                let bin_of = |i: u32| {
+                    (((centroid(boxes[i as usize])[axis] - clo[axis]) * (BINS as f64 / e[axis])) as usize).min(BINS - 1)
+                };
+                let mut best: Option<(f64, usize)> = None;
+                for k in 1..BINS {
+                    let side = |left: bool| {
+                        order
+                            .iter()
+                            .filter(|&&i| (bin_of(i) < k) == left)
+                            .fold((EMPTY, 0usize), |(b, c), &i| (union(b, boxes[i as usize]), c + 1))
+                    };
+                    let ((lb, lc), (rb, rc)) = (side(true), side(false));
+                    let cost = surface_area(lb.0, lb.1) * lc as f64 + surface_area(rb.0, rb.1) * rc as f64;
+                    if lc > 0 && rc > 0 && best.is_none_or(|(c, _)| cost <= c) {
+                        best = Some((cost, k));
+                    }
+                }
+                let Some((cost, k)) = best else { return leaf };
+                let area = surface_area(bounds.0, bounds.1);
+                let split_cost = TRAVERSAL_COST + if area > 0.0 { cost / area } else { n as f64 };
+                if split_cost >= n as f64 && n <= MAX_LEAF * 4 {
+                    return leaf;
+                }
+                let (mut a, mut b): (Vec<u32>, Vec<u32>) = order.iter().partition(|&&i| bin_of(i) < k);
+                let mid = a.len();
+                a.append(&mut b);
+                order.copy_from_slice(&a);
+                mid
+            };
+            let (left, right) = order.split_at_mut(mid);
+            let l = range(boxes, left, offset, depth + 1);
+            let r = range(boxes, right, offset + mid, depth + 1);
+            let mut nodes = vec![BvhNode {
+                lo: bounds.0,
+                hi: bounds.1,
+                first: 1 + l.len() as u32,
+                count: 0,
+            }];
+            for (sub, base) in [(l, 1), (r, nodes[0].first)] {
+                nodes.extend(sub.into_iter().map(|mut node| {
+                    if node.count == 0 {
+                        node.first += base;
+                    }
+                    node
+                }));
+            }
+            nodes
+        }
+        let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
+        let nodes = range(boxes, &mut order, 0, 0);
+        (nodes, order)
+    }
+
+    #[test]
+    fn the_build_gives_the_reference_tree() {
+        // Scattered boxes of mixed sizes, enough for the parallel levels,
+        // plus clusters of identical centres.
+        let mut boxes: Vec<Aabb> = (0..20_000)
+            .map(|i| {
+                let f = i as f64;
+                let c = DVec3::new(
+                    (f * 0.618).fract() * 40.0,
+                    (f * 0.414).fract() * 9.0,
+                    (f * 0.303).fract() * 25.0,
+                );
+                let r = DVec3::new(0.1 + (f * 0.77).fract(), 0.05 + (f * 0.33).fract() * 2.0, 0.2);
+                (c - r, c + r)
+            })
+            .collect();
+        boxes.extend(std::iter::repeat_n((DVec3::splat(3.0), DVec3::splat(4.0)), 300));
+        boxes.extend(unit_boxes(3000));
+        for set in [&boxes[..], &boxes[..37], &boxes[19_900..20_300], &boxes[20_000..]] {
+            let bvh = Bvh::build(set);
+            let (nodes, order) = reference_build(set);
+            assert_eq!(bvh.order, order);
+            assert_eq!(bvh.nodes.len(), nodes.len());
+            for (a, b) in bvh.nodes.iter().zip(&nodes) {
+                assert_eq!((a.lo, a.hi, a.first, a.count), (b.lo, b.hi, b.first, b.count));
+            }
+        }
     }
 
     #[test]

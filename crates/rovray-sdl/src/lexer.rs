@@ -6,9 +6,9 @@ use crate::intern::{Interner, Sym};
 use crate::keywords::Keyword;
 use nom::branch::alt;
 use nom::bytes::complete::{tag, take_while, take_while1};
-use nom::character::complete::{char as ch, digit0, digit1, one_of};
-use nom::combinator::{opt, recognize};
-use nom::sequence::{pair, preceded};
+use nom::character::complete::one_of;
+use nom::combinator::recognize;
+use nom::sequence::pair;
 use nom::{IResult, Parser};
 
 /// Punctuation tokens.
@@ -152,7 +152,18 @@ impl Lexed {
 }
 
 /// The white space a folded vector literal may hold.
-const SPACE: [char; 4] = [' ', '\t', '\r', '\n'];
+fn skip_space(s: &str) -> &str {
+    let n = s
+        .bytes()
+        .position(|c| !matches!(c, b' ' | b'\t' | b'\r' | b'\n'))
+        .unwrap_or(s.len());
+    &s[n..]
+}
+
+/// Length of the run of ASCII digits that starts `b`.
+fn digits(b: &[u8]) -> usize {
+    b.iter().position(|c| !c.is_ascii_digit()).unwrap_or(b.len())
+}
 
 /// Longest string literal or identifier POV-Ray accepts.
 pub const MAX_NAME_LEN: usize = 255;
@@ -165,18 +176,34 @@ fn identifier(i: &str) -> IResult<&str, &str> {
     .parse(i)
 }
 
-/// Mantissa of a number: `digits [. [digits]]` or `. digits`.
-fn mantissa(i: &str) -> IResult<&str, &str> {
-    alt((
-        recognize(pair(digit1, opt(pair(ch('.'), digit0)))),
-        recognize(pair(ch('.'), digit1)),
-    ))
-    .parse(i)
+/// Mantissa of a number, `digits [. [digits]]` or `. digits`: the rest
+/// and the mantissa. Scanned byte by byte: big meshes are mostly numbers.
+fn mantissa(i: &str) -> Option<(&str, &str)> {
+    let b = i.as_bytes();
+    let int = digits(b);
+    let len = if int > 0 {
+        match b.get(int) {
+            Some(b'.') => int + 1 + digits(&b[int + 1..]),
+            _ => int,
+        }
+    } else if b.first() == Some(&b'.') && b.get(1).is_some_and(u8::is_ascii_digit) {
+        1 + digits(&b[1..])
+    } else {
+        return None;
+    };
+    Some((&i[len..], &i[..len]))
 }
 
-/// Exponent with the digits POV-Ray accepts; `e` or `e+` alone count as 0.
-fn exponent(i: &str) -> IResult<&str, (&str, &str)> {
-    preceded(one_of("eE"), pair(recognize(opt(one_of("+-"))), digit0)).parse(i)
+/// Exponent with the digits POV-Ray accepts, as the rest and (sign,
+/// digits); `e` or `e+` alone count as 0.
+fn exponent(i: &str) -> Option<(&str, (&str, &str))> {
+    let b = i.as_bytes();
+    if !matches!(b.first(), Some(b'e' | b'E')) {
+        return None;
+    }
+    let sign = usize::from(matches!(b.get(1), Some(b'+' | b'-')));
+    let n = digits(&b[1 + sign..]);
+    Some((&i[1 + sign + n..], (&i[1..1 + sign], &i[1 + sign..1 + sign + n])))
 }
 
 fn punct(i: &str) -> IResult<&str, Punct> {
@@ -236,10 +263,12 @@ impl<'a> Lexer<'a, '_> {
     /// Skips whitespace, NUL, Ctrl-Z and comments (block comments nest).
     fn skip_trivia(&mut self) -> Result<(), LexError> {
         loop {
-            let trimmed = self
+            let skip = self
                 .rest
-                .trim_start_matches(|c: char| c.is_ascii_whitespace() || c == '\x0b' || c == '\0' || c == '\x1a');
-            self.rest = trimmed;
+                .bytes()
+                .position(|c| !(c.is_ascii_whitespace() || c == 0x0b || c == 0 || c == 0x1a))
+                .unwrap_or(self.rest.len());
+            self.rest = &self.rest[skip..];
             if let Some(after) = self.rest.strip_prefix("//") {
                 let end = after.find('\n').map_or(after.len(), |p| p + 1);
                 self.rest = &after[end..];
@@ -309,12 +338,12 @@ impl<'a> Lexer<'a, '_> {
     }
 
     fn number(&mut self, start: u32) -> Result<bool, LexError> {
-        let Ok((after, m)) = mantissa(self.rest) else {
+        let Some((after, m)) = mantissa(self.rest) else {
             return Ok(false);
         };
         let (after, exp) = match exponent(after) {
-            Ok((a, (sign, digits))) => (a, Some((sign, digits))),
-            Err(_) => (after, None),
+            Some((a, (sign, digits))) => (a, Some((sign, digits))),
+            None => (after, None),
         };
         if after.starts_with('.') && (m.contains('.') || after[1..].starts_with(|c: char| c.is_ascii_digit())) {
             let at = start + (self.rest.len() - after.len()) as u32;
@@ -348,17 +377,17 @@ impl<'a> Lexer<'a, '_> {
         let mut comps = [0.0f64; 5];
         let mut n = 0;
         loop {
-            rest = rest.trim_start_matches(SPACE);
+            rest = skip_space(rest);
             let negative = rest.starts_with('-');
             if rest.starts_with(['-', '+']) {
-                rest = rest[1..].trim_start_matches(SPACE);
+                rest = skip_space(&rest[1..]);
             }
-            let Ok((after, m)) = mantissa(rest) else {
+            let Some((after, m)) = mantissa(rest) else {
                 return false;
             };
             let (after, exp) = match exponent(after) {
-                Ok((a, (sign, digits))) => (a, Some((sign, digits))),
-                Err(_) => (after, None),
+                Some((a, (sign, digits))) => (a, Some((sign, digits))),
+                None => (after, None),
             };
             if after.starts_with(|c: char| c == '.' || c.is_ascii_alphanumeric() || c == '_') || n == 5 {
                 return false;
@@ -367,7 +396,7 @@ impl<'a> Lexer<'a, '_> {
             let x = number_value(m, exp, after.len(), self.text, at);
             comps[n] = if negative { -x } else { x };
             n += 1;
-            rest = after.trim_start_matches(SPACE);
+            rest = skip_space(after);
             match rest.as_bytes().first() {
                 Some(b',') => rest = &rest[1..],
                 Some(b'>') if n >= 2 => {
@@ -388,18 +417,19 @@ impl<'a> Lexer<'a, '_> {
         loop {
             self.skip_trivia()?;
             let start = self.offset();
-            let Some(c) = self.rest.chars().next() else {
+            let Some(&c) = self.rest.as_bytes().first() else {
                 self.push(TokenKind::Eof, start);
                 // Big files leave up to half their lists unused.
                 self.out.tokens.shrink_to_fit();
                 self.out.vectors.shrink_to_fit();
                 return Ok(self.out);
             };
-            if c == '"' {
+            if c == b'"' {
                 self.string(start)?;
-            } else if c.is_ascii_digit() || (c == '.' && self.rest[1..].starts_with(|d: char| d.is_ascii_digit())) {
+            } else if c.is_ascii_digit() || (c == b'.' && self.rest.as_bytes().get(1).is_some_and(u8::is_ascii_digit)) {
                 self.number(start)?;
-            } else if let Ok((after, word)) = identifier(self.rest) {
+            } else if c.is_ascii_alphabetic() || c == b'_' {
+                let (after, word) = identifier(self.rest).expect("a letter starts an identifier");
                 if word.len() > MAX_NAME_LEN {
                     return Err(self.error(start, word.len() as u32, "String too long."));
                 }
@@ -409,17 +439,17 @@ impl<'a> Lexer<'a, '_> {
                 };
                 self.rest = after;
                 self.push(kind, start);
-            } else if c == '<' && self.vector(start) {
+            } else if c == b'<' && self.vector(start) {
                 continue;
             } else if let Ok((after, p)) = punct(self.rest) {
                 self.rest = after;
                 self.push(TokenKind::Punct(p), start);
             } else {
-                let byte = self.rest.as_bytes()[0];
+                let len = self.rest.chars().next().map_or(1, char::len_utf8);
                 return Err(self.error(
                     start,
-                    c.len_utf8() as u32,
-                    format!("Illegal character in input file, value is {byte:02x}."),
+                    len as u32,
+                    format!("Illegal character in input file, value is {c:02x}."),
                 ));
             }
         }
@@ -434,7 +464,39 @@ fn number_value(m: &str, exp: Option<(&str, &str)>, rest_len: usize, text: &str,
         Some((_, digits)) if !digits.is_empty() => &text[start as usize..text.len() - rest_len],
         _ => m,
     };
+    if literal.len() == m.len() {
+        if let Some(x) = exact_decimal(m) {
+            return x;
+        }
+    }
     literal.parse().unwrap_or(0.0)
+}
+
+/// The powers of ten an f64 holds exactly.
+const EXACT_POWERS_OF_TEN: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
+    1e21, 1e22,
+];
+
+/// A mantissa's value straight from its digits, when that is exact: its
+/// digits as an integer of at most 2^53 over at most 10^22 are two exact
+/// f64s, and their one correctly rounded quotient is what `str::parse`
+/// gives (Clinger's fast path). None otherwise.
+fn exact_decimal(m: &str) -> Option<f64> {
+    let mut whole: u64 = 0;
+    let mut after_dot = None;
+    for &c in m.as_bytes() {
+        if c == b'.' {
+            after_dot = Some(0usize);
+            continue;
+        }
+        whole = whole.checked_mul(10)?.checked_add(u64::from(c - b'0'))?;
+        if let Some(k) = after_dot.as_mut() {
+            *k += 1;
+        }
+    }
+    let scale = *EXACT_POWERS_OF_TEN.get(after_dot.unwrap_or(0))?;
+    (whole <= 1 << 53).then(|| whole as f64 / scale)
 }
 
 /// Lexes a whole file.
@@ -537,6 +599,41 @@ mod tests {
         let err = lex("1.5.2", &mut i).err().unwrap();
         assert_eq!(err.message, "Unexpected additional '.' in floating-point number");
         assert_eq!(err.offset, 3);
+    }
+
+    #[test]
+    fn numbers_read_from_their_digits_equal_the_standard_parse() {
+        // Many digits, long fractions, and values on both sides of 2^53.
+        let mut texts: Vec<String> = [
+            "0.1",
+            "0.2483",
+            "4.9800",
+            "123456789.123456789",
+            "9007199254740993",
+            "9007199254740992",
+            "0.30000000000000004",
+            "1.0000000000000000000000001",
+            "12345678901234567890123",
+            ".000000000000000000000001",
+            "7.",
+            "000123.4500",
+        ]
+        .map(String::from)
+        .to_vec();
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        for _ in 0..20_000 {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            let digits = format!("{}", x % 10_u64.pow(1 + (x >> 59) as u32 % 18));
+            let cut = (x >> 40) as usize % (digits.len() + 1);
+            texts.push(format!("{}.{}", &digits[..cut], &digits[cut..]));
+        }
+        for t in &texts {
+            let want: f64 = t.parse().unwrap();
+            assert_eq!(kinds(t)[0], TokenKind::Number(want), "{t}");
+            assert_eq!(vectors(&format!("<{t}, -{t}>"))[0], Some(vec![want, -want]), "{t}");
+        }
     }
 
     #[test]

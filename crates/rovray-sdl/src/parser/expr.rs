@@ -130,6 +130,9 @@ impl Parser {
 
     /// A 3-vector in a value position; floats promote to all components.
     pub(super) fn parse_vector(&mut self) -> PResult<DVec3> {
+        if let Some(v) = self.plain_vector_literal() {
+            return Ok(v);
+        }
         let start = self.peek()?.span;
         let n = self.parse_additive()?;
         if n.n > 3 {

@@ -407,8 +407,19 @@ impl Parser {
             let v = p.parse_vector()?;
             let mut tex = [-1i32; 3];
             let mut count = 0;
-            let next = p.peek()?;
-            if next.is(Punct::Comma) {
+            // Mostly the next face or the list's end follows.
+            let plain = match p.raw_ahead(0) {
+                Some(TokenKind::Punct(Punct::RBrace)) => true,
+                Some(TokenKind::Punct(Punct::Comma)) => {
+                    matches!(
+                        p.raw_ahead(1),
+                        Some(TokenKind::Vector { .. } | TokenKind::Punct(Punct::RBrace))
+                    )
+                }
+                _ => false,
+            };
+            let next = if plain { None } else { Some(p.peek()?) };
+            if let Some(next) = next.filter(|t| t.is(Punct::Comma)) {
                 // Optional texture indices after the vertex triple.
                 p.next()?;
                 let t = p.peek()?;

@@ -8,7 +8,8 @@ use crate::intern::Sym;
 use crate::keywords::Keyword;
 use crate::lexer::{lex, Lexed, Punct, Token, TokenKind};
 use crate::source::SourceFile;
-use crate::value::{MacroDef, Value};
+use crate::value::{MacroDef, Num, Value};
+use rovray_scene::glam::DVec3;
 use rovray_scene::{FileId, Span};
 use std::path::PathBuf;
 use std::rc::Rc;
@@ -595,6 +596,35 @@ impl Parser {
             .last()
             .filter(|p| p.processed && !matches!(p.tok.kind, TokenKind::Punct(_)))
             .map(|p| p.tok)
+    }
+
+    /// The kind of the raw token `k` places ahead in the current file or
+    /// macro body, when nothing is given back: lets big mesh lists see
+    /// their plain literals without the directive-aware stream.
+    pub(super) fn raw_ahead(&self, k: usize) -> Option<TokenKind> {
+        if !self.pushback.is_empty() {
+            return None;
+        }
+        let c = self.cursors.last()?;
+        let at = c.pos + k;
+        (at < c.end).then(|| c.tokens[at].kind)
+    }
+
+    /// A vector literal of at most three components that is all of an
+    /// expression (the next raw token, followed by `,` or `}`), consumed:
+    /// what the expression parser would read there, found without it.
+    pub(super) fn plain_vector_literal(&mut self) -> Option<DVec3> {
+        let Some(TokenKind::Vector { at, n }) = self.raw_ahead(0) else {
+            return None;
+        };
+        if n > 3 || !matches!(self.raw_ahead(1), Some(TokenKind::Punct(Punct::Comma | Punct::RBrace))) {
+            return None;
+        }
+        let c = self.cursors.last_mut()?;
+        c.pos += 1;
+        let v = Num::vector(self.sources.get(c.file).vector(at, n)).promote(3);
+        self.last_ident = None;
+        Some(DVec3::new(v.v[0], v.v[1], v.v[2]))
     }
 
     /// The next token, left in the stream.

@@ -20,8 +20,9 @@ const TRAVERSAL_COST: f64 = 1.0;
 /// Deepest tree the traversal stack holds.
 const MAX_DEPTH: usize = 64;
 
-/// A node: `count == 0` is an inner node whose children are the next node
-/// and `first`; otherwise the items `order[first..first + count]`.
+/// A node as the build makes it: `count == 0` is an inner node whose
+/// children are the next node and `first`; otherwise the items
+/// `order[first..first + count]`.
 #[derive(Clone, Copy, Debug)]
 struct BvhNode {
     lo: DVec3,
@@ -38,12 +39,33 @@ struct ChildBoxes {
     hi: [[f64; 2]; 3],
 }
 
+/// A child: an inner node (`count == 0`: `first` indexes the inner
+/// nodes) or a leaf, the items in slots `first..first + count` of the
+/// order. Public only as the element of [`TraversalStack`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NodeRef {
+    first: u32,
+    count: u32,
+}
+
+/// The scratch stack of tree walks, kept between rays by the callers.
+pub type TraversalStack = Vec<(NodeRef, f64)>;
+
+/// An inner node as the walk reads it: both children's boxes and where
+/// they lead, in one record (leaves have none of their own).
+#[derive(Clone, Copy, Debug)]
+struct Inner {
+    boxes: ChildBoxes,
+    child: [NodeRef; 2],
+}
+
 /// The hierarchy.
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
-    nodes: Vec<BvhNode>,
-    /// For each inner node, its children's boxes (unused for leaves).
-    children: Vec<ChildBoxes>,
+    /// The root and its box (None when there are no items).
+    root: Option<(NodeRef, Aabb)>,
+    /// The inner nodes, the root first, each one's first child next.
+    inner: Vec<Inner>,
     order: Vec<u32>,
 }
 
@@ -178,33 +200,16 @@ impl Extent {
 impl Bvh {
     /// Builds the tree over `boxes` (item `i` has box `boxes[i]`).
     pub fn build(boxes: &[Aabb]) -> Bvh {
-        let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
         if boxes.is_empty() {
             return Bvh::default();
         }
-        let items = Items {
-            boxes,
-            centres: boxes.iter().map(|&b| centroid(b)).collect(),
-        };
-        let extent = Extent::of(&items, &order);
-        let mut nodes = Vec::new();
-        build_range(&items, &mut order, 0, 0, extent, &mut nodes);
-        let children = (0..nodes.len())
-            .map(|i| {
-                let n = &nodes[i];
-                if n.count > 0 {
-                    return ChildBoxes::default();
-                }
-                let (a, b) = (&nodes[i + 1], &nodes[n.first as usize]);
-                let mut c = ChildBoxes::default();
-                for axis in 0..3 {
-                    c.lo[axis] = [a.lo[axis], b.lo[axis]];
-                    c.hi[axis] = [a.hi[axis], b.hi[axis]];
-                }
-                c
-            })
-            .collect();
-        Bvh { nodes, children, order }
+        let (nodes, order) = build_nodes(boxes);
+        let (root, inner) = pack(&nodes);
+        Bvh {
+            root: Some(root),
+            inner,
+            order,
+        }
     }
 
     /// Replaces every item index `i` by `ids[i]` (the tree was built over
@@ -224,25 +229,43 @@ impl Bvh {
     pub fn traverse(
         &self,
         ray: &BoxRay,
-        mut limit: f64,
-        stack: &mut Vec<(u32, f64)>,
+        limit: f64,
+        stack: &mut TraversalStack,
         mut visit: impl FnMut(u32, f64) -> f64,
     ) {
-        if self.nodes.is_empty() {
+        self.traverse_slots(ray, limit, stack, |slot, limit| visit(self.order[slot], limit))
+    }
+
+    /// The items in tree order: a leaf's items are side by side, so data
+    /// kept in this order (see [`Bvh::traverse_slots`]) is read together.
+    pub fn order(&self) -> &[u32] {
+        &self.order
+    }
+
+    /// [`Bvh::traverse`] that passes each item's slot in [`Bvh::order`]
+    /// rather than the item.
+    #[inline]
+    pub fn traverse_slots(
+        &self,
+        ray: &BoxRay,
+        mut limit: f64,
+        stack: &mut TraversalStack,
+        mut visit: impl FnMut(usize, f64) -> f64,
+    ) {
+        let Some((root, (lo, hi))) = self.root else {
             return;
-        }
-        let root = &self.nodes[0];
-        if ray.entry(root.lo, root.hi, limit).is_none() {
+        };
+        if ray.entry(lo, hi, limit).is_none() {
             return;
         }
         stack.clear();
-        let (mut index, mut near) = (0u32, 0.0);
+        let (mut node, mut near) = (root, 0.0);
         loop {
             if near <= limit {
-                let node = &self.nodes[index as usize];
                 if node.count == 0 {
-                    let (a, b) = (index + 1, node.first);
-                    let [ta, tb] = ray.entries(&self.children[index as usize], limit);
+                    let inner = &self.inner[node.first as usize];
+                    let [a, b] = inner.child;
+                    let [ta, tb] = ray.entries(&inner.boxes, limit);
                     match (ta < f64::INFINITY, tb < f64::INFINITY) {
                         (true, true) => {
                             let (first, second) = if ta <= tb {
@@ -251,22 +274,22 @@ impl Bvh {
                                 ((b, tb), (a, ta))
                             };
                             stack.push(second);
-                            (index, near) = first;
+                            (node, near) = first;
                             continue;
                         }
                         (true, false) => {
-                            (index, near) = (a, ta);
+                            (node, near) = (a, ta);
                             continue;
                         }
                         (false, true) => {
-                            (index, near) = (b, tb);
+                            (node, near) = (b, tb);
                             continue;
                         }
                         (false, false) => {}
                     }
                 } else {
-                    for &item in &self.order[node.first as usize..(node.first + node.count) as usize] {
-                        limit = visit(item, limit);
+                    for slot in node.first as usize..(node.first + node.count) as usize {
+                        limit = visit(slot, limit);
                         if limit < 0.0 {
                             return;
                         }
@@ -274,37 +297,97 @@ impl Bvh {
                 }
             }
             match stack.pop() {
-                Some(next) => (index, near) = next,
+                Some(next) => (node, near) = next,
                 None => return,
             }
         }
     }
 
-    /// Calls `visit(item)` for every item whose box contains `p`.
+    /// Calls `visit(item)` for every item whose box contains `p`, the first
+    /// child's items before the second's.
     pub fn containing(&self, p: DVec3, mut visit: impl FnMut(u32)) {
-        if self.nodes.is_empty() {
+        let Some((root, (lo, hi))) = self.root else {
+            return;
+        };
+        if p.cmplt(lo).any() || p.cmpgt(hi).any() {
             return;
         }
-        let mut stack = [0u32; MAX_DEPTH];
+        let mut stack = [root; MAX_DEPTH];
         let mut top = 1;
         while top > 0 {
             top -= 1;
-            let index = stack[top];
-            let node = &self.nodes[index as usize];
-            if p.cmplt(node.lo).any() || p.cmpgt(node.hi).any() {
-                continue;
-            }
+            let node = stack[top];
             if node.count > 0 {
                 for &item in &self.order[node.first as usize..(node.first + node.count) as usize] {
                     visit(item);
                 }
-            } else {
-                stack[top] = node.first;
-                stack[top + 1] = index + 1;
-                top += 2;
+                continue;
+            }
+            let inner = &self.inner[node.first as usize];
+            for k in [1, 0] {
+                let c = &inner.boxes;
+                let lo = DVec3::new(c.lo[0][k], c.lo[1][k], c.lo[2][k]);
+                let hi = DVec3::new(c.hi[0][k], c.hi[1][k], c.hi[2][k]);
+                if !(p.cmplt(lo).any() || p.cmpgt(hi).any()) {
+                    stack[top] = inner.child[k];
+                    top += 1;
+                }
             }
         }
     }
+}
+
+/// The tree over (at least one) `boxes` as the build makes it, and the
+/// items in tree order.
+fn build_nodes(boxes: &[Aabb]) -> (Vec<BvhNode>, Vec<u32>) {
+    let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
+    let items = Items {
+        boxes,
+        centres: boxes.iter().map(|&b| centroid(b)).collect(),
+    };
+    let extent = Extent::of(&items, &order);
+    let mut nodes = Vec::new();
+    build_range(&items, &mut order, 0, 0, extent, &mut nodes);
+    (nodes, order)
+}
+
+/// The walk's form of a built tree: inner nodes only, each holding its
+/// children's boxes and references, numbered in the build's order.
+fn pack(nodes: &[BvhNode]) -> ((NodeRef, Aabb), Vec<Inner>) {
+    let mut inner_index = vec![0u32; nodes.len()];
+    let mut count = 0;
+    for (i, n) in nodes.iter().enumerate() {
+        if n.count == 0 {
+            inner_index[i] = count;
+            count += 1;
+        }
+    }
+    let refer = |i: usize| match nodes[i].count {
+        0 => NodeRef {
+            first: inner_index[i],
+            count: 0,
+        },
+        count => NodeRef {
+            first: nodes[i].first,
+            count,
+        },
+    };
+    let inner = (0..nodes.len())
+        .filter(|&i| nodes[i].count == 0)
+        .map(|i| {
+            let (a, b) = (&nodes[i + 1], &nodes[nodes[i].first as usize]);
+            let mut boxes = ChildBoxes::default();
+            for axis in 0..3 {
+                boxes.lo[axis] = [a.lo[axis], b.lo[axis]];
+                boxes.hi[axis] = [a.hi[axis], b.hi[axis]];
+            }
+            Inner {
+                boxes,
+                child: [refer(i + 1), refer(nodes[i].first as usize)],
+            }
+        })
+        .collect();
+    ((refer(0), (nodes[0].lo, nodes[0].hi)), inner)
 }
 
 /// Appends the subtree over `order[..]` (whose items start at `offset` in
@@ -685,13 +768,124 @@ mod tests {
         boxes.extend(std::iter::repeat_n((DVec3::splat(3.0), DVec3::splat(4.0)), 300));
         boxes.extend(unit_boxes(3000));
         for set in [&boxes[..], &boxes[..37], &boxes[19_900..20_300], &boxes[20_000..]] {
-            let bvh = Bvh::build(set);
+            let (built, built_order) = build_nodes(set);
             let (nodes, order) = reference_build(set);
-            assert_eq!(bvh.order, order);
-            assert_eq!(bvh.nodes.len(), nodes.len());
-            for (a, b) in bvh.nodes.iter().zip(&nodes) {
+            assert_eq!(built_order, order);
+            assert_eq!(built.len(), nodes.len());
+            for (a, b) in built.iter().zip(&nodes) {
                 assert_eq!((a.lo, a.hi, a.first, a.count), (b.lo, b.hi, b.first, b.count));
             }
+        }
+    }
+
+    /// The walk over the build's nodes, as first written (one box test per
+    /// node, the nearer child first), calling `visit` as `traverse` does.
+    fn reference_walk(nodes: &[BvhNode], order: &[u32], ray: &BoxRay, mut visit: impl FnMut(u32, f64) -> f64) {
+        let mut limit = f64::INFINITY;
+        if ray.entry(nodes[0].lo, nodes[0].hi, limit).is_none() {
+            return;
+        }
+        let mut stack = vec![(0usize, 0.0)];
+        while let Some((i, near)) = stack.pop() {
+            if near > limit {
+                continue;
+            }
+            let n = nodes[i];
+            if n.count > 0 {
+                for &item in &order[n.first as usize..(n.first + n.count) as usize] {
+                    limit = visit(item, limit);
+                }
+                continue;
+            }
+            let (a, b) = (i + 1, n.first as usize);
+            let t = |k: usize| ray.entry(nodes[k].lo, nodes[k].hi, limit).unwrap_or(f64::INFINITY);
+            let mut both = [(a, t(a)), (b, t(b))];
+            if both[0].1 > both[1].1 {
+                both.swap(0, 1);
+            }
+            for &(k, tk) in both.iter().rev() {
+                if tk < f64::INFINITY {
+                    stack.push((k, tk));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_walk_visits_what_the_reference_walk_visits_in_its_order() {
+        let boxes: Vec<Aabb> = (0..5000)
+            .map(|i| {
+                let f = i as f64;
+                let c = DVec3::new(
+                    (f * 0.618).fract() * 30.0,
+                    (f * 0.414).fract() * 30.0,
+                    (f * 0.303).fract() * 30.0,
+                );
+                (c - 0.4 - (f * 0.1).fract(), c + 0.4)
+            })
+            .collect();
+        let (nodes, order) = build_nodes(&boxes);
+        let bvh = Bvh::build(&boxes);
+        let mut stack = TraversalStack::new();
+        for k in 0..300 {
+            let f = k as f64;
+            let o = DVec3::new(
+                (f * 0.37).sin() * 40.0,
+                (f * 0.71).cos() * 40.0,
+                (f * 0.13).sin() * 40.0,
+            );
+            let mut d = (DVec3::splat(15.0) - o).normalize() + DVec3::new((f * 1.3).cos(), (f * 0.9).sin(), 0.0) * 0.2;
+            if k % 10 == 0 {
+                d = DVec3::X;
+            }
+            let ray = BoxRay::new(o, d);
+            // Without pruning, and pruning beyond each visited box's entry
+            // plus one, as a closest-hit search would.
+            for prune in [false, true] {
+                let step = |item: u32, limit: f64| {
+                    let (lo, hi) = boxes[item as usize];
+                    match ray.entry(lo, hi, f64::INFINITY) {
+                        Some(t) if prune => limit.min(t + 1.0),
+                        _ => limit,
+                    }
+                };
+                let (mut want, mut got) = (Vec::new(), Vec::new());
+                reference_walk(&nodes, &order, &ray, |i, l| {
+                    want.push((i, l));
+                    step(i, l)
+                });
+                bvh.traverse(&ray, f64::INFINITY, &mut stack, |i, l| {
+                    got.push((i, l));
+                    step(i, l)
+                });
+                assert_eq!(got, want, "ray {k}, pruning {prune}");
+            }
+        }
+        // Points: the same items, first child first.
+        for k in 0..200 {
+            let f = k as f64;
+            let p = DVec3::new(
+                (f * 0.37).fract() * 30.0,
+                (f * 0.71).fract() * 30.0,
+                (f * 0.13).fract() * 30.0,
+            );
+            let mut got = Vec::new();
+            bvh.containing(p, |i| got.push(i));
+            let mut want = Vec::new();
+            let mut stack = vec![0usize];
+            while let Some(i) = stack.pop() {
+                let n = nodes[i];
+                if p.cmplt(n.lo).any() || p.cmpgt(n.hi).any() {
+                    continue;
+                }
+                if n.count > 0 {
+                    want.extend_from_slice(&order[n.first as usize..(n.first + n.count) as usize]);
+                } else {
+                    stack.push(n.first as usize);
+                    stack.push(i + 1);
+                }
+            }
+            assert_eq!(got, want, "point {k}");
         }
     }
 

@@ -298,7 +298,7 @@ pub fn nearest_hit_of(scene: &PreparedScene, node: &Node, ray: &Ray, min_t: f64,
 pub struct Scratch {
     hits: Vec<Hit>,
     prims: Vec<crate::shapes::PrimHit>,
-    stack: Vec<(u32, f64)>,
+    stack: crate::bvh::TraversalStack,
     /// The child of an intersection each of `hits` came from.
     owners: Vec<u32>,
     /// `hits` in increasing distance.

@@ -91,7 +91,7 @@ struct Scratch {
     /// Elements whose boxes the ray crosses.
     found: Vec<usize>,
     /// The element tree's walk.
-    stack: Vec<(u32, f64)>,
+    stack: crate::bvh::TraversalStack,
     /// Where the ray enters and leaves each element: (bound, enter?, element).
     events: Vec<(f64, bool, usize)>,
     /// The quartic of each entered element.
@@ -147,7 +147,7 @@ impl Blob {
 
     /// The entries the local ray may meet, in ascending order (the order
     /// the events are built in decides ties, so it stays the written one).
-    fn candidates(&self, p: DVec3, d: DVec3, found: &mut Vec<usize>, stack: &mut Vec<(u32, f64)>) {
+    fn candidates(&self, p: DVec3, d: DVec3, found: &mut Vec<usize>, stack: &mut crate::bvh::TraversalStack) {
         found.clear();
         let Some(tree) = &self.tree else {
             found.extend(0..self.entries.len());

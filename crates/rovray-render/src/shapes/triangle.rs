@@ -152,9 +152,60 @@ impl Triangle {
     }
 }
 
+/// What the ray test of one mesh triangle reads, copied out of the mesh's
+/// shared lists and kept in tree order, so that the triangles of a leaf
+/// lie side by side in memory. The values are the mesh's single-precision
+/// ones, so the test's arithmetic is unchanged.
+#[derive(Clone, Copy, Debug)]
+struct HitTriangle {
+    normal: glam::Vec3,
+    distance: f32,
+    /// The corners on the two axes the inside test keeps.
+    corners: [[f32; 2]; 3],
+    /// The triangle's index in the mesh (its hits' `kind`).
+    index: u32,
+    dominant_axis: u8,
+}
+
+impl HitTriangle {
+    fn new(data: &MeshData, index: u32) -> HitTriangle {
+        let tri = &data.triangles[index as usize];
+        let (u, v) = projection_axes(tri.dominant_axis);
+        HitTriangle {
+            normal: data.normals[tri.normal as usize],
+            distance: tri.distance,
+            corners: tri.p.map(|k| {
+                let x = data.vertices[k as usize];
+                [x[u], x[v]]
+            }),
+            index,
+            dominant_axis: tri.dominant_axis,
+        }
+    }
+
+    /// Local hit distance along the local unit ray, if any.
+    #[inline]
+    fn hit(&self, p: DVec3, d: DVec3) -> Option<f64> {
+        let s = self.normal.as_dvec3();
+        let nd = s.dot(d);
+        if nd.abs() < 1e-10 {
+            return None;
+        }
+        let t = -(self.distance as f64 + s.dot(p)) / nd;
+        if !(TRIANGLE_DEPTH_TOLERANCE..=MAX_DISTANCE).contains(&t) {
+            return None;
+        }
+        let (u, v) = projection_axes(self.dominant_axis);
+        let sx = p[u] + t * d[u];
+        let r = p[v] + t * d[v];
+        let q = self.corners.map(|c| [c[0] as f64, c[1] as f64]);
+        inside_edges(q, sx, r).then_some(t)
+    }
+}
+
 thread_local! {
     /// The node stack of mesh tree walks, kept between rays.
-    static TRAVERSAL_STACK: std::cell::RefCell<Vec<(u32, f64)>> = const { std::cell::RefCell::new(Vec::new()) };
+    static TRAVERSAL_STACK: std::cell::RefCell<crate::bvh::TraversalStack> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
 /// A triangle mesh with its bounding tree (in mesh space).
@@ -162,6 +213,8 @@ thread_local! {
 pub struct Mesh {
     data: Arc<MeshData>,
     bvh: Arc<Bvh>,
+    /// The triangles' test data, in the tree's order.
+    hits: Arc<[HitTriangle]>,
     bounds: Aabb,
     /// Inside CSG or clipped every hit is needed; alone only the nearest
     /// (and those as near), so the tree walk stops short of farther ones.
@@ -184,8 +237,12 @@ impl Mesh {
             (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
             |acc, b| (acc.0.min(b.0), acc.1.max(b.1)),
         );
+        let bvh = Bvh::build(&boxes);
+        drop(boxes);
+        let hits = bvh.order().iter().map(|&i| HitTriangle::new(&data, i)).collect();
         Mesh {
-            bvh: Arc::new(Bvh::build(&boxes)),
+            bvh: Arc::new(bvh),
+            hits,
             data,
             bounds,
             all_hits: false,
@@ -237,42 +294,20 @@ impl Mesh {
         ]
     }
 
-    /// Local hit distance of triangle `i` along the local unit ray, if any.
-    #[inline]
-    fn triangle_hit(&self, i: u32, p: DVec3, d: DVec3) -> Option<f64> {
-        let tri = &self.data.triangles[i as usize];
-        let s = self.data.normals[tri.normal as usize].as_dvec3();
-        let nd = s.dot(d);
-        if nd.abs() < 1e-10 {
-            return None;
-        }
-        let t = -(tri.distance as f64 + s.dot(p)) / nd;
-        if !(TRIANGLE_DEPTH_TOLERANCE..=MAX_DISTANCE).contains(&t) {
-            return None;
-        }
-        let (u, v) = projection_axes(tri.dominant_axis);
-        let sx = p[u] + t * d[u];
-        let r = p[v] + t * d[v];
-        let q = tri.p.map(|k| {
-            let x = self.data.vertices[k as usize];
-            [x[u] as f64, x[v] as f64]
-        });
-        inside_edges(q, sx, r).then_some(t)
-    }
-
     /// Pushes the hits of a world ray (kind = triangle index): every hit
     /// with `all_hits`, else at least every hit as near as the nearest.
     pub fn intersect(&self, ray: &Ray, transform: Option<&Transform>, out: &mut Vec<PrimHit>) {
         let (p, d, len) = local_unit_ray(ray, transform);
         let box_ray = BoxRay::new(p, d);
         TRAVERSAL_STACK.with_borrow_mut(|stack| {
-            self.bvh.traverse(&box_ray, f64::INFINITY, stack, |i, limit| {
-                let Some(t) = self.triangle_hit(i, p, d) else {
+            self.bvh.traverse_slots(&box_ray, f64::INFINITY, stack, |slot, limit| {
+                let tri = &self.hits[slot];
+                let Some(t) = tri.hit(p, d) else {
                     return limit;
                 };
                 out.push(PrimHit {
                     t: t / len,
-                    kind: i,
+                    kind: tri.index,
                     param: 0.0,
                 });
                 if self.all_hits {
@@ -317,12 +352,13 @@ impl Mesh {
         let box_ray = BoxRay::new(o, d);
         let mut count = 0usize;
         let mut stack = Vec::new();
-        self.bvh.traverse(&box_ray, f64::INFINITY, &mut stack, |i, limit| {
-            if self.triangle_hit(i, o, d).is_some() {
-                count += 1;
-            }
-            limit
-        });
+        self.bvh
+            .traverse_slots(&box_ray, f64::INFINITY, &mut stack, |slot, limit| {
+                if self.hits[slot].hit(o, d).is_some() {
+                    count += 1;
+                }
+                limit
+            });
         count % 2 == 1
     }
 

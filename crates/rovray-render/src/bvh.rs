@@ -490,8 +490,12 @@ fn split(items: &Items, order: &mut [u32], extent: Extent) -> Option<(usize, Ext
         centres: EMPTY,
     };
     let mut bins = [Bin { count: 0, extent: none }; BINS];
+    // Each item's bin, for the partition below.
+    let mut bin_at = Vec::with_capacity(n);
     for &i in order.iter() {
-        let bin = &mut bins[bin_of(i)];
+        let b = bin_of(i);
+        bin_at.push(b as u8);
+        let bin = &mut bins[b];
         let centre = items.centres[i as usize];
         bin.count += 1;
         bin.extent.bounds = union(bin.extent.bounds, items.boxes[i as usize]);
@@ -532,7 +536,7 @@ fn split(items: &Items, order: &mut [u32], extent: Extent) -> Option<(usize, Ext
     let mut w = 0;
     for r in 0..n {
         let i = order[r];
-        if bin_of(i) < k {
+        if (bin_at[r] as usize) < k {
             order[w] = i;
             w += 1;
         } else {

@@ -483,19 +483,22 @@ const EXACT_POWERS_OF_TEN: [f64; 23] = [
 /// f64s, and their one correctly rounded quotient is what `str::parse`
 /// gives (Clinger's fast path). None otherwise.
 fn exact_decimal(m: &str) -> Option<f64> {
+    let b = m.as_bytes();
+    // At most 19 digits: no overflow below.
+    if b.len() > 19 {
+        return None;
+    }
     let mut whole: u64 = 0;
-    let mut after_dot = None;
-    for &c in m.as_bytes() {
+    let mut dot = b.len();
+    for (i, &c) in b.iter().enumerate() {
         if c == b'.' {
-            after_dot = Some(0usize);
-            continue;
-        }
-        whole = whole.checked_mul(10)?.checked_add(u64::from(c - b'0'))?;
-        if let Some(k) = after_dot.as_mut() {
-            *k += 1;
+            dot = i;
+        } else {
+            whole = whole * 10 + u64::from(c - b'0');
         }
     }
-    let scale = *EXACT_POWERS_OF_TEN.get(after_dot.unwrap_or(0))?;
+    let after_dot = b.len().saturating_sub(dot + 1);
+    let scale = *EXACT_POWERS_OF_TEN.get(after_dot)?;
     (whole <= 1 << 53).then(|| whole as f64 / scale)
 }
 
@@ -617,6 +620,10 @@ mod tests {
             ".000000000000000000000001",
             "7.",
             "000123.4500",
+            "99999999999999999999",
+            "1844674407370955161.6",
+            "18446744073709551616",
+            "9999999999999999999",
         ]
         .map(String::from)
         .to_vec();

@@ -27,12 +27,7 @@ impl SourceFile {
     /// A file from its text and what lexing it gave.
     pub fn new(name: String, path: PathBuf, text: String, lexed: Lexed) -> Self {
         let mut line_starts = vec![0u32];
-        line_starts.extend(
-            text.bytes()
-                .enumerate()
-                .filter(|&(_, b)| b == b'\n')
-                .map(|(i, _)| i as u32 + 1),
-        );
+        line_starts.extend(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| i as u32 + 1));
         SourceFile {
             name,
             path,

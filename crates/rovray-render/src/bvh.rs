@@ -341,9 +341,10 @@ impl Bvh {
 /// items in tree order.
 fn build_nodes(boxes: &[Aabb]) -> (Vec<BvhNode>, Vec<u32>) {
     let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
+    use rayon::prelude::*;
     let items = Items {
         boxes,
-        centres: boxes.iter().map(|&b| centroid(b)).collect(),
+        centres: boxes.par_iter().map(|&b| centroid(b)).collect(),
     };
     let extent = Extent::of(&items, &order);
     let mut nodes = Vec::new();

@@ -214,7 +214,7 @@ pub struct Mesh {
     data: Arc<MeshData>,
     bvh: Arc<Bvh>,
     /// The triangles' test data, in the tree's order.
-    hits: Arc<[HitTriangle]>,
+    hits: Arc<Vec<HitTriangle>>,
     bounds: Aabb,
     /// Inside CSG or clipped every hit is needed; alone only the nearest
     /// (and those as near), so the tree walk stops short of farther ones.
@@ -224,10 +224,11 @@ pub struct Mesh {
 impl Mesh {
     /// Builds the bounding tree over the triangles.
     pub fn new(data: Arc<MeshData>) -> Mesh {
+        use rayon::prelude::*;
         let v = |i: u32| data.vertices[i as usize].as_dvec3();
         let boxes: Vec<Aabb> = data
             .triangles
-            .iter()
+            .par_iter()
             .map(|t| {
                 let (a, b, c) = (v(t.p[0]), v(t.p[1]), v(t.p[2]));
                 (a.min(b).min(c), a.max(b).max(c))
@@ -239,7 +240,7 @@ impl Mesh {
         );
         let bvh = Bvh::build(&boxes);
         drop(boxes);
-        let hits = bvh.order().iter().map(|&i| HitTriangle::new(&data, i)).collect();
+        let hits = Arc::new(bvh.order().par_iter().map(|&i| HitTriangle::new(&data, i)).collect());
         Mesh {
             bvh: Arc::new(bvh),
             hits,

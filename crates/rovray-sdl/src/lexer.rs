@@ -6,8 +6,8 @@ use crate::intern::{Interner, Sym};
 use crate::keywords::Keyword;
 use nom::branch::alt;
 use nom::bytes::complete::{tag, take_while, take_while1};
-use nom::character::complete::one_of;
-use nom::combinator::recognize;
+use nom::character::complete::anychar;
+use nom::combinator::{map_opt, recognize};
 use nom::sequence::pair;
 use nom::{IResult, Parser};
 
@@ -212,30 +212,33 @@ fn punct(i: &str) -> IResult<&str, Punct> {
         tag(">=").map(|_| Punct::Ge),
         tag("!=").map(|_| Punct::Ne),
     ));
-    let one = one_of("{}()[]<>,;.+-*/=!?:&|#^%@$\\~'`").map(|c| match c {
-        '{' => Punct::LBrace,
-        '}' => Punct::RBrace,
-        '(' => Punct::LParen,
-        ')' => Punct::RParen,
-        '[' => Punct::LBracket,
-        ']' => Punct::RBracket,
-        '<' => Punct::Lt,
-        '>' => Punct::Gt,
-        ',' => Punct::Comma,
-        ';' => Punct::Semicolon,
-        '.' => Punct::Dot,
-        '+' => Punct::Plus,
-        '-' => Punct::Minus,
-        '*' => Punct::Star,
-        '/' => Punct::Slash,
-        '=' => Punct::Eq,
-        '!' => Punct::Bang,
-        '?' => Punct::Question,
-        ':' => Punct::Colon,
-        '&' => Punct::Amp,
-        '|' => Punct::Pipe,
-        '#' => Punct::Hash,
-        other => Punct::Other(other as u8),
+    let one = map_opt(anychar, |c| {
+        Some(match c {
+            '{' => Punct::LBrace,
+            '}' => Punct::RBrace,
+            '(' => Punct::LParen,
+            ')' => Punct::RParen,
+            '[' => Punct::LBracket,
+            ']' => Punct::RBracket,
+            '<' => Punct::Lt,
+            '>' => Punct::Gt,
+            ',' => Punct::Comma,
+            ';' => Punct::Semicolon,
+            '.' => Punct::Dot,
+            '+' => Punct::Plus,
+            '-' => Punct::Minus,
+            '*' => Punct::Star,
+            '/' => Punct::Slash,
+            '=' => Punct::Eq,
+            '!' => Punct::Bang,
+            '?' => Punct::Question,
+            ':' => Punct::Colon,
+            '&' => Punct::Amp,
+            '|' => Punct::Pipe,
+            '#' => Punct::Hash,
+            '^' | '%' | '@' | '$' | '\\' | '~' | '\'' | '`' => Punct::Other(c as u8),
+            _ => return None,
+        })
     });
     alt((two, one)).parse(i)
 }

@@ -341,6 +341,11 @@ impl<'a> Lexer<'a, '_> {
     }
 
     fn number(&mut self, start: u32) -> Result<bool, LexError> {
+        if let Some((after, x)) = plain_number(self.rest) {
+            self.rest = after;
+            self.push(TokenKind::Number(x), start);
+            return Ok(true);
+        }
         let Some((after, m)) = mantissa(self.rest) else {
             return Ok(false);
         };
@@ -385,18 +390,20 @@ impl<'a> Lexer<'a, '_> {
             if rest.starts_with(['-', '+']) {
                 rest = skip_space(&rest[1..]);
             }
-            let Some((after, m)) = mantissa(rest) else {
+            let Some((after, x)) = plain_number(rest).or_else(|| {
+                let (after, m) = mantissa(rest)?;
+                let (after, exp) = match exponent(after) {
+                    Some((a, (sign, digits))) => (a, Some((sign, digits))),
+                    None => (after, None),
+                };
+                let at = (self.text.len() - rest.len()) as u32;
+                Some((after, number_value(m, exp, after.len(), self.text, at)))
+            }) else {
                 return false;
-            };
-            let (after, exp) = match exponent(after) {
-                Some((a, (sign, digits))) => (a, Some((sign, digits))),
-                None => (after, None),
             };
             if after.starts_with(|c: char| c == '.' || c.is_ascii_alphanumeric() || c == '_') || n == 5 {
                 return false;
             }
-            let at = (self.text.len() - rest.len()) as u32;
-            let x = number_value(m, exp, after.len(), self.text, at);
             comps[n] = if negative { -x } else { x };
             n += 1;
             rest = skip_space(after);
@@ -481,28 +488,44 @@ const EXACT_POWERS_OF_TEN: [f64; 23] = [
     1e21, 1e22,
 ];
 
-/// A mantissa's value straight from its digits, when that is exact: its
-/// digits as an integer of at most 2^53 over at most 10^22 are two exact
-/// f64s, and their one correctly rounded quotient is what `str::parse`
-/// gives (Clinger's fast path). None otherwise.
+/// A mantissa's value straight from its digits, when that is exact (see
+/// [`plain_number`]). None otherwise.
 fn exact_decimal(m: &str) -> Option<f64> {
-    let b = m.as_bytes();
-    // At most 19 digits: no overflow below.
-    if b.len() > 19 {
-        return None;
-    }
+    plain_number(m).filter(|(rest, _)| rest.is_empty()).map(|(_, x)| x)
+}
+
+/// A number literal that is a plain mantissa of at most 19 characters (no
+/// exponent or second dot after it) whose value is exact, read in one
+/// pass: the rest of the text and the value. Its digits as an integer of
+/// at most 2^53 over at most 10^22 are two exact f64s, and their one
+/// correctly rounded quotient is what `str::parse` gives (Clinger's fast
+/// path). None for anything else, which the general path reads.
+fn plain_number(s: &str) -> Option<(&str, f64)> {
+    const MAX_LEN: usize = 19;
+    let b = s.as_bytes();
     let mut whole: u64 = 0;
-    let mut dot = b.len();
-    for (i, &c) in b.iter().enumerate() {
-        if c == b'.' {
-            dot = i;
-        } else {
-            whole = whole * 10 + u64::from(c - b'0');
+    let mut digits = 0;
+    let mut dot = None;
+    let mut i = 0;
+    while i < b.len() {
+        match b[i] {
+            c @ b'0'..=b'9' => {
+                whole = whole.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
+                digits += 1;
+            }
+            b'.' if dot.is_none() => dot = Some(i),
+            _ => break,
+        }
+        i += 1;
+        if i > MAX_LEN {
+            return None;
         }
     }
-    let after_dot = b.len().saturating_sub(dot + 1);
-    let scale = *EXACT_POWERS_OF_TEN.get(after_dot)?;
-    (whole <= 1 << 53).then(|| whole as f64 / scale)
+    if digits == 0 || matches!(b.get(i), Some(b'.' | b'e' | b'E')) || whole > 1 << 53 {
+        return None;
+    }
+    let after_dot = dot.map_or(0, |d| i - d - 1);
+    Some((&s[i..], whole as f64 / EXACT_POWERS_OF_TEN[after_dot]))
 }
 
 /// Lexes a whole file.

@@ -754,6 +754,12 @@ mod tests {
         (nodes, order)
     }
 
+    /// Point `i` of a fixed scatter over the box from 0 to `size`.
+    fn scattered(i: usize, size: DVec3) -> DVec3 {
+        let f = i as f64;
+        DVec3::new((f * 0.618).fract(), (f * 0.414).fract(), (f * 0.303).fract()) * size
+    }
+
     #[test]
     fn the_build_gives_the_reference_tree() {
         // Scattered boxes of mixed sizes, enough for the parallel levels,
@@ -761,11 +767,7 @@ mod tests {
         let mut boxes: Vec<Aabb> = (0..20_000)
             .map(|i| {
                 let f = i as f64;
-                let c = DVec3::new(
-                    (f * 0.618).fract() * 40.0,
-                    (f * 0.414).fract() * 9.0,
-                    (f * 0.303).fract() * 25.0,
-                );
+                let c = scattered(i, DVec3::new(40.0, 9.0, 25.0));
                 let r = DVec3::new(0.1 + (f * 0.77).fract(), 0.05 + (f * 0.33).fract() * 2.0, 0.2);
                 (c - r, c + r)
             })
@@ -820,13 +822,8 @@ mod tests {
     fn the_walk_visits_what_the_reference_walk_visits_in_its_order() {
         let boxes: Vec<Aabb> = (0..5000)
             .map(|i| {
-                let f = i as f64;
-                let c = DVec3::new(
-                    (f * 0.618).fract() * 30.0,
-                    (f * 0.414).fract() * 30.0,
-                    (f * 0.303).fract() * 30.0,
-                );
-                (c - 0.4 - (f * 0.1).fract(), c + 0.4)
+                let c = scattered(i, DVec3::splat(30.0));
+                (c - 0.4 - (i as f64 * 0.1).fract(), c + 0.4)
             })
             .collect();
         let (nodes, order) = build_nodes(&boxes);

@@ -120,27 +120,34 @@ fn quantise(e: f32, bits: u32) -> u32 {
     (e * maxv + 0.5).floor() as u32
 }
 
-/// Encoded samples, row by row (RGB or RGBA).
+/// Encoded samples, row by row (RGB or RGBA), encoded on every thread.
 fn samples(img: &Image, enc: &Encoding, alpha: bool, bits: u32) -> Vec<u32> {
-    let mut out = Vec::with_capacity(img.pixels.len() * if alpha { 4 } else { 3 });
-    for px in &img.pixels {
-        let mut rgb = [px.rgb.r, px.rgb.g, px.rgb.b];
-        if alpha {
-            let mut a = 1.0 - px.t;
-            let y = GREY_WEIGHTS[0] * rgb[0] + GREY_WEIGHTS[1] * rgb[1] + GREY_WEIGHTS[2] * rgb[2];
-            if y > a {
-                a = y.min(1.0);
+    use rayon::prelude::*;
+    const CHUNK: usize = 4096;
+    let per = if alpha { 4 } else { 3 };
+    let mut out = vec![0; img.pixels.len() * per];
+    out.par_chunks_mut(CHUNK * per)
+        .zip(img.pixels.par_chunks(CHUNK))
+        .for_each(|(out, pixels)| {
+            for (o, px) in out.chunks_exact_mut(per).zip(pixels) {
+                let mut rgb = [px.rgb.r, px.rgb.g, px.rgb.b];
+                if alpha {
+                    let mut a = 1.0 - px.t;
+                    let y = GREY_WEIGHTS[0] * rgb[0] + GREY_WEIGHTS[1] * rgb[1] + GREY_WEIGHTS[2] * rgb[2];
+                    if y > a {
+                        a = y.min(1.0);
+                    }
+                    let div = if a == 0.0 { 1e-6 } else { a };
+                    for c in &mut rgb {
+                        *c /= div;
+                    }
+                    o[3] = quantise(a.clamp(0.0, 1.0), bits);
+                }
+                for (o, c) in o.iter_mut().zip(rgb) {
+                    *o = quantise(enc.encode(c), bits);
+                }
             }
-            let div = if a == 0.0 { 1e-6 } else { a };
-            for c in &mut rgb {
-                *c /= div;
-            }
-            out.extend(rgb.iter().map(|&c| quantise(enc.encode(c), bits)));
-            out.push(quantise(a.clamp(0.0, 1.0), bits));
-        } else {
-            out.extend(rgb.iter().map(|&c| quantise(enc.encode(c), bits)));
-        }
-    }
+        });
     out
 }
 

@@ -261,3 +261,14 @@ fn images_outside_the_permitted_folders_are_refused() {
     stops("image-outside", &scene, &[], "may not be read here", "1:");
     let _ = std::fs::remove_dir_all(outside);
 }
+
+#[test]
+fn a_scene_that_cannot_be_read_is_an_error_not_a_panic() {
+    let dir = folder("missing");
+    let out = rovray(&dir, &["+Inowhere.pov", "+Oout.png", "+W16", "+H12"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("cannot read nowhere.pov"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    assert!(!dir.join("out.png").exists());
+}

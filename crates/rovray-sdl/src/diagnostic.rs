@@ -88,20 +88,30 @@ impl Diagnostic {
         self
     }
 
+    /// The word messages use for the kind.
+    fn kind_name(&self) -> &'static str {
+        match self.kind {
+            Kind::Error => "error",
+            Kind::Unsupported => "unsupported",
+            Kind::Warning => "warning",
+        }
+    }
+
     /// Renders the diagnostic as text: `file:line:column: severity: message`,
     /// then the source line with a caret under the span, then where the
     /// location was reached from.
     pub fn render(&self, sources: &SourceMap) -> String {
+        if sources.files().get(self.span.file.0 as usize).is_none() {
+            // Before any file is read (the scene itself cannot be): no
+            // place to point at.
+            return format!("rovray: {}: {}\n", self.kind_name(), self.message);
+        }
         let severity = match self.kind {
             Kind::Error => Severity::Error,
             Kind::Unsupported => Severity::Error,
             Kind::Warning => Severity::Warning,
         };
-        let name = match self.kind {
-            Kind::Error => "error",
-            Kind::Unsupported => "unsupported",
-            Kind::Warning => "warning",
-        };
+        let name = self.kind_name();
         let mut labels = vec![Label::primary(self.span.file.0 as usize, range(self.span))];
         let mut notes = self.notes.clone();
         for (k, (origin, repeats)) in chain(&self.origins).into_iter().enumerate() {

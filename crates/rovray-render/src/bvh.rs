@@ -158,13 +158,6 @@ fn union(a: Aabb, b: Aabb) -> Aabb {
 
 const EMPTY: Aabb = (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY));
 
-/// What the build reads of each item: its box and that box's centre
-/// (computed once, not at every level).
-struct Items<'a> {
-    boxes: &'a [Aabb],
-    centres: Vec<DVec3>,
-}
-
 /// The box around a range's items and the box around their centres.
 #[derive(Clone, Copy)]
 struct Extent {
@@ -173,16 +166,16 @@ struct Extent {
 }
 
 impl Extent {
-    fn of(items: &Items, order: &[u32]) -> Extent {
+    fn of(boxes: &[Aabb], order: &[u32]) -> Extent {
         order.iter().fold(
             Extent {
                 bounds: EMPTY,
                 centres: EMPTY,
             },
             |acc, &i| {
-                let c = items.centres[i as usize];
+                let c = centroid(boxes[i as usize]);
                 Extent {
-                    bounds: union(acc.bounds, items.boxes[i as usize]),
+                    bounds: union(acc.bounds, boxes[i as usize]),
                     centres: union(acc.centres, (c, c)),
                 }
             },
@@ -341,14 +334,9 @@ impl Bvh {
 /// items in tree order.
 fn build_nodes(boxes: &[Aabb]) -> (Vec<BvhNode>, Vec<u32>) {
     let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
-    use rayon::prelude::*;
-    let items = Items {
-        boxes,
-        centres: boxes.par_iter().map(|&b| centroid(b)).collect(),
-    };
-    let extent = Extent::of(&items, &order);
+    let extent = Extent::of(boxes, &order);
     let mut nodes = Vec::new();
-    build_range(&items, &mut order, 0, 0, extent, &mut nodes);
+    build_range(boxes, &mut order, 0, 0, extent, &mut nodes, &mut Scratch::default());
     (nodes, order)
 }
 
@@ -395,13 +383,23 @@ fn pack(nodes: &[BvhNode]) -> ((NodeRef, Aabb), Vec<Inner>) {
 /// the full order, at `depth`, with this extent) to `nodes`, links being
 /// indices into `nodes`. Big halves build on two threads, the second into
 /// a list of its own that is then moved in behind the first.
+/// Work space of the splits one thread makes, reused from split to split.
+#[derive(Default)]
+struct Scratch {
+    /// Each item's bin.
+    bin_at: Vec<u8>,
+    /// The items going to the second part, while the first is compacted.
+    second: Vec<u32>,
+}
+
 fn build_range(
-    items: &Items,
+    boxes: &[Aabb],
     order: &mut [u32],
     offset: usize,
     depth: usize,
     extent: Extent,
     nodes: &mut Vec<BvhNode>,
+    scratch: &mut Scratch,
 ) {
     let n = order.len();
     let leaf = |nodes: &mut Vec<BvhNode>| {
@@ -415,7 +413,7 @@ fn build_range(
     if n <= MAX_LEAF || depth + 2 >= MAX_DEPTH {
         return leaf(nodes);
     }
-    let Some((mid, left_extent, right_extent)) = split(items, order, extent) else {
+    let Some((mid, left_extent, right_extent)) = split(boxes, order, extent, scratch) else {
         return leaf(nodes);
     };
     let at = nodes.len();
@@ -428,10 +426,11 @@ fn build_range(
     let (left, right) = order.split_at_mut(mid);
     if n >= PARALLEL_BUILD {
         let ((), right_nodes) = rayon::join(
-            || build_range(items, left, offset, depth + 1, left_extent, nodes),
+            || build_range(boxes, left, offset, depth + 1, left_extent, nodes, scratch),
             || {
                 let mut sub = Vec::new();
-                build_range(items, right, offset + mid, depth + 1, right_extent, &mut sub);
+                let mut own = Scratch::default();
+                build_range(boxes, right, offset + mid, depth + 1, right_extent, &mut sub, &mut own);
                 sub
             },
         );
@@ -444,9 +443,9 @@ fn build_range(
             node
         }));
     } else {
-        build_range(items, left, offset, depth + 1, left_extent, nodes);
+        build_range(boxes, left, offset, depth + 1, left_extent, nodes, scratch);
         nodes[at].first = nodes.len() as u32;
-        build_range(items, right, offset + mid, depth + 1, right_extent, nodes);
+        build_range(boxes, right, offset + mid, depth + 1, right_extent, nodes, scratch);
     }
 }
 
@@ -462,7 +461,7 @@ struct Bin {
 /// cheaper. The parts' extents are unions of their bins', which equal the
 /// unions of their items' (`min` and `max` are exact; boxes holding NaN,
 /// which no bounded object has, may come out otherwise).
-fn split(items: &Items, order: &mut [u32], extent: Extent) -> Option<(usize, Extent, Extent)> {
+fn split(boxes: &[Aabb], order: &mut [u32], extent: Extent, scratch: &mut Scratch) -> Option<(usize, Extent, Extent)> {
     let (clo, chi) = extent.centres;
     let c = chi - clo;
     let axis = if c.x >= c.y && c.x >= c.z {
@@ -479,27 +478,29 @@ fn split(items: &Items, order: &mut [u32], extent: Extent) -> Option<(usize, Ext
             return None;
         }
         let mid = n / 2;
-        return Some((mid, Extent::of(items, &order[..mid]), Extent::of(items, &order[mid..])));
+        return Some((mid, Extent::of(boxes, &order[..mid]), Extent::of(boxes, &order[mid..])));
     }
     let scale = BINS as f64 / c[axis];
     // Through i32, whose conversion is cheaper, to the same bin as
     // `(x as usize).min(BINS - 1)` for every x (NaN and negatives give 0).
-    let bin_of =
-        |i: u32| (((items.centres[i as usize][axis] - clo[axis]) * scale) as i32).clamp(0, BINS as i32 - 1) as usize;
+    let bin_of = |centre: DVec3| (((centre[axis] - clo[axis]) * scale) as i32).clamp(0, BINS as i32 - 1) as usize;
     let none = Extent {
         bounds: EMPTY,
         centres: EMPTY,
     };
     let mut bins = [Bin { count: 0, extent: none }; BINS];
     // Each item's bin, for the partition below.
-    let mut bin_at = Vec::with_capacity(n);
-    for &i in order.iter() {
-        let b = bin_of(i);
-        bin_at.push(b as u8);
+    let bin_at = &mut scratch.bin_at;
+    bin_at.clear();
+    bin_at.resize(n, 0);
+    for (slot, &i) in bin_at.iter_mut().zip(order.iter()) {
+        let bounds = boxes[i as usize];
+        let centre = centroid(bounds);
+        let b = bin_of(centre);
+        *slot = b as u8;
         let bin = &mut bins[b];
-        let centre = items.centres[i as usize];
         bin.count += 1;
-        bin.extent.bounds = union(bin.extent.bounds, items.boxes[i as usize]);
+        bin.extent.bounds = union(bin.extent.bounds, bounds);
         bin.extent.centres = union(bin.extent.centres, (centre, centre));
     }
     // Cost of splitting after bin k: sweep from the left and the right.
@@ -533,7 +534,8 @@ fn split(items: &Items, order: &mut [u32], extent: Extent) -> Option<(usize, Ext
     }
     // Stable partition keeps equal items in their original order.
     let mid = left_count[k - 1];
-    let mut second = Vec::with_capacity(n - mid);
+    let second = &mut scratch.second;
+    second.clear();
     let mut w = 0;
     for r in 0..n {
         let i = order[r];
@@ -544,7 +546,7 @@ fn split(items: &Items, order: &mut [u32], extent: Extent) -> Option<(usize, Ext
             second.push(i);
         }
     }
-    order[mid..].copy_from_slice(&second);
+    order[mid..].copy_from_slice(second);
     let gather = |bins: &[Bin]| bins.iter().fold(none, |acc, b| acc.union(b.extent));
     Some((mid, gather(&bins[..k]), gather(&bins[k..])))
 }

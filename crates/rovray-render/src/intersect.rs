@@ -317,16 +317,18 @@ pub fn closest_hit(
     max_t: f64,
     scratch: &mut Scratch,
 ) -> Option<Hit> {
-    closest_item_hit(scene, ray, kind, min_t, max_t, scratch).map(|(h, _)| h)
+    closest_item_hit(scene, ray, kind, (min_t, max_t), None, scratch).map(|(h, _)| h)
 }
 
-/// [`closest_hit`] with the index of the item (top-level object) hit.
+/// [`closest_hit`] with the index of the item (top-level object) hit,
+/// between `min_t` and `max_t`; item `passed_over` is known to give no
+/// hit there (see [`CachedBlocker::Clear`]) and is not tested again.
 pub fn closest_item_hit(
     scene: &PreparedScene,
     ray: &Ray,
     kind: RayKind,
-    min_t: f64,
-    max_t: f64,
+    (min_t, max_t): (f64, f64),
+    passed_over: Option<u32>,
     scratch: &mut Scratch,
 ) -> Option<(Hit, u32)> {
     let box_ray = BoxRay::new(ray.origin, ray.direction);
@@ -341,6 +343,9 @@ pub fn closest_item_hit(
         order,
     } = scratch;
     let mut test = |item: u32, limit: f64| -> f64 {
+        if passed_over == Some(item) {
+            return limit;
+        }
         let it = &scene.items[item as usize];
         // Like POV-Ray's Find_Intersection, every object's own box is
         // tested (a tree leaf may hold several objects).
@@ -412,6 +417,56 @@ pub fn closest_item_hit(
     }
     scene.bvh.traverse(&box_ray, limit, stack, test);
     best
+}
+
+/// What POV-Ray's shadow cache test of one item found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CachedBlocker {
+    /// An opaque surface of the item lies in range: the point is in shadow.
+    Blocks,
+    /// The item is a lone opaque shape with no hit in range (nor at its
+    /// end): the shadow ray's search from the same point, whose range lies
+    /// within this one, would test it for nothing.
+    Clear,
+    /// Not in shadow by this item; the search must test it as usual.
+    Unknown,
+}
+
+/// POV-Ray's shadow cache test: whether `item` blocks the ray at or beyond
+/// `min_t` and before `max_t` with an opaque surface ([`item_hit`]'s
+/// nearest hit decides), and when it does not, whether the shadow search
+/// along the same ray with a range inside this one may pass it over. A
+/// lone shape's hits are its intersection list, which that search reads
+/// the same way (isosurfaces, which cache by ray kind, excepted).
+pub fn cached_blocker(
+    scene: &PreparedScene,
+    item: u32,
+    ray: &Ray,
+    (min_t, max_t): (f64, f64),
+    scratch: &mut Scratch,
+) -> CachedBlocker {
+    let opaque = |leaf: u32| scene.materials[scene.leaves[leaf as usize].material as usize].opaque;
+    let iso = |leaf: u32| {
+        matches!(
+            scene.leaves[leaf as usize].prim,
+            crate::shapes::Primitive::Isosurface(_)
+        )
+    };
+    let lone = matches!(scene.items[item as usize].node, Node::Leaf(i) if opaque(i) && !iso(i));
+    if !lone {
+        let hit = item_hit(scene, item, ray, min_t, max_t, scratch);
+        return if hit.is_some_and(|h| opaque(h.leaf)) {
+            CachedBlocker::Blocks
+        } else {
+            CachedBlocker::Unknown
+        };
+    }
+    match item_hit(scene, item, ray, min_t, max_t, scratch) {
+        Some(_) => CachedBlocker::Blocks,
+        // item_hit leaves the item's hits in `scratch.hits`.
+        None if scratch.hits.iter().any(|h| h.t == max_t) => CachedBlocker::Unknown,
+        None => CachedBlocker::Clear,
+    }
 }
 
 /// The nearest hit of one item at or beyond `min_t` and before `max_t`,

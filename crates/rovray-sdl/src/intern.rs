@@ -26,6 +26,16 @@ impl Interner {
         s
     }
 
+    /// How many symbols there are (numbered from 0).
+    pub fn len(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Whether no symbol is interned yet.
+    pub fn is_empty(&self) -> bool {
+        self.names.is_empty()
+    }
+
     /// The text of a symbol.
     pub fn name(&self, s: Sym) -> &str {
         &self.names[s.0 as usize]

@@ -370,16 +370,8 @@ impl<'a> Lexer<'a, '_> {
     /// (an expression, a comment, more components) is left to the ordinary
     /// tokens. Not after an operand, where `<` may compare.
     fn vector(&mut self, start: u32) -> bool {
-        if let Some(prev) = self.out.tokens.last() {
-            if matches!(
-                prev.kind,
-                TokenKind::Number(_)
-                    | TokenKind::Str(_)
-                    | TokenKind::Ident(_)
-                    | TokenKind::Punct(Punct::RParen | Punct::RBracket)
-            ) {
-                return false;
-            }
+        if self.out.tokens.last().is_some_and(|prev| ends_operand(prev.kind)) {
+            return false;
         }
         let mut rest = &self.rest[1..];
         let mut comps = [0.0f64; 5];
@@ -424,15 +416,25 @@ impl<'a> Lexer<'a, '_> {
     }
 
     fn run(mut self) -> Result<Lexed, LexError> {
+        let end = self.tokens_until(u32::MAX)?;
+        self.push(TokenKind::Eof, end);
+        // Big files leave up to half their lists unused.
+        self.out.tokens.shrink_to_fit();
+        self.out.vectors.shrink_to_fit();
+        Ok(self.out)
+    }
+
+    /// Lexes tokens until one would start at or after byte `stop`, or the
+    /// text ends: returns where that next token (or the end) is.
+    fn tokens_until(&mut self, stop: u32) -> Result<u32, LexError> {
         loop {
             self.skip_trivia()?;
             let start = self.offset();
+            if start >= stop {
+                return Ok(start);
+            }
             let Some(&c) = self.rest.as_bytes().first() else {
-                self.push(TokenKind::Eof, start);
-                // Big files leave up to half their lists unused.
-                self.out.tokens.shrink_to_fit();
-                self.out.vectors.shrink_to_fit();
-                return Ok(self.out);
+                return Ok(start);
             };
             if c == b'"' {
                 self.string(start)?;
@@ -464,6 +466,18 @@ impl<'a> Lexer<'a, '_> {
             }
         }
     }
+}
+
+/// Whether a token of this kind ends an operand, after which `<` compares
+/// and does not open a vector literal.
+fn ends_operand(kind: TokenKind) -> bool {
+    matches!(
+        kind,
+        TokenKind::Number(_)
+            | TokenKind::Str(_)
+            | TokenKind::Ident(_)
+            | TokenKind::Punct(Punct::RParen | Punct::RBracket)
+    )
 }
 
 /// The value of a number literal with mantissa `m` and exponent `exp`
@@ -528,19 +542,131 @@ fn plain_number(s: &str) -> Option<(&str, f64)> {
     Some((&s[i..], whole as f64 / EXACT_POWERS_OF_TEN[after_dot]))
 }
 
-/// Lexes a whole file.
+/// Files at least this long per thread are lexed in parallel pieces.
+const PIECE_BYTES: usize = 1 << 20;
+
+/// Lexes a whole file; a big one in pieces on all threads, with the
+/// tokens (and symbol numbers) the one-piece lexer gives.
 pub fn lex(text: &str, interner: &mut Interner) -> Result<Lexed, LexError> {
+    lex_in(
+        text,
+        interner,
+        rayon::current_num_threads().min(text.len() / PIECE_BYTES),
+    )
+}
+
+/// [`lex`] in up to `pieces` pieces.
+fn lex_in(text: &str, interner: &mut Interner, pieces: usize) -> Result<Lexed, LexError> {
+    if pieces >= 2 {
+        if let Some(lexed) = lex_in_pieces(text, interner, pieces) {
+            return Ok(lexed);
+        }
+    }
+    lex_whole(text, interner)
+}
+
+fn lex_whole(text: &str, interner: &mut Interner) -> Result<Lexed, LexError> {
     Lexer {
         text,
         rest: text,
         interner,
-        out: Lexed {
-            tokens: Vec::new(),
-            strings: Vec::new(),
-            vectors: Vec::new(),
-        },
+        out: Lexed::default(),
     }
     .run()
+}
+
+/// One piece of a file lexed on its own: its tokens (no `Eof`), its own
+/// symbols, and where the token after its last starts.
+struct Piece {
+    lexed: Lexed,
+    symbols: Interner,
+    next: u32,
+}
+
+/// Lexes `text[from..]` up to the first token at or after `stop`.
+fn lex_piece(text: &str, from: usize, stop: usize, interner: &mut Interner) -> Result<(Lexed, u32), LexError> {
+    let mut lexer = Lexer {
+        text,
+        rest: &text[from..],
+        interner,
+        out: Lexed::default(),
+    };
+    let next = lexer.tokens_until(stop as u32)?;
+    Ok((lexer.out, next))
+}
+
+/// Lexes `text` as `pieces` pieces that start at line starts, in parallel,
+/// and joins them. A piece is lexed as if a token started where it does,
+/// outside any comment or string and with no operand before it; the join
+/// checks that against the piece before (the token after that piece's
+/// last must start where this piece's first does, and `<` after an
+/// operand must not have opened a vector literal). None when a check or
+/// a piece after the first fails: then the whole text is lexed in one
+/// piece, which also reports the first error where it is.
+fn lex_in_pieces(text: &str, interner: &mut Interner, pieces: usize) -> Option<Lexed> {
+    use rayon::prelude::*;
+    let mut starts = vec![0];
+    for k in 1..pieces {
+        let from = (text.len() * k / pieces).max(*starts.last()?);
+        let Some(nl) = memchr::memchr(b'\n', &text.as_bytes()[from..]) else {
+            break;
+        };
+        if from + nl + 1 < text.len() {
+            starts.push(from + nl + 1);
+        }
+    }
+    starts.dedup();
+    let ends: Vec<usize> = starts[1..].iter().copied().chain([usize::MAX]).collect();
+    let (first, rest) = rayon::join(
+        || lex_piece(text, 0, ends[0], interner),
+        || {
+            starts[1..]
+                .par_iter()
+                .zip(&ends[1..])
+                .map(|(&from, &stop)| {
+                    let mut symbols = Interner::default();
+                    let (lexed, next) = lex_piece(text, from, stop, &mut symbols).ok()?;
+                    Some(Piece { lexed, symbols, next })
+                })
+                .collect::<Option<Vec<Piece>>>()
+        },
+    );
+    let (mut out, mut next) = first.ok()?;
+    let rest = rest?;
+    let total: usize = rest.iter().map(|p| p.lexed.tokens.len()).sum();
+    out.tokens.reserve_exact(total + 1);
+    for piece in rest {
+        let first_start = piece.lexed.tokens.first().map_or(piece.next, |t| t.start);
+        let vector_after_operand = matches!(piece.lexed.tokens.first(), Some(t) if matches!(t.kind, TokenKind::Vector { .. }))
+            && out.tokens.last().is_some_and(|t| ends_operand(t.kind));
+        if first_start != next || vector_after_operand {
+            return None;
+        }
+        let symbols: Vec<Sym> = (0..piece.symbols.len())
+            .map(|i| interner.intern(piece.symbols.name(Sym(i as u32))))
+            .collect();
+        let (strings, vectors) = (out.strings.len() as u32, out.vectors.len() as u32);
+        out.tokens.extend(piece.lexed.tokens.iter().map(|t| Token {
+            kind: match t.kind {
+                TokenKind::Ident(s) => TokenKind::Ident(symbols[s.0 as usize]),
+                TokenKind::Str(i) => TokenKind::Str(i + strings),
+                TokenKind::Vector { at, n } => TokenKind::Vector { at: at + vectors, n },
+                k => k,
+            },
+            ..*t
+        }));
+        out.strings.extend(piece.lexed.strings);
+        out.vectors.extend_from_slice(&piece.lexed.vectors);
+        next = piece.next;
+    }
+    out.tokens.push(Token {
+        kind: TokenKind::Eof,
+        start: next,
+        end: next,
+    });
+    out.tokens.shrink_to_fit();
+    out.vectors.shrink_to_fit();
+    Some(out)
 }
 
 #[cfg(test)]
@@ -564,6 +690,79 @@ mod tests {
                 _ => None,
             })
             .collect()
+    }
+
+    /// Lexes `text` in `pieces` pieces and in one, and checks that both
+    /// give the same tokens, tables and symbols; whether the pieces were
+    /// joined (rather than the text lexed again in one piece).
+    fn same_in_pieces(text: &str, pieces: usize) -> bool {
+        let mut one = Interner::default();
+        let whole = lex_whole(text, &mut one);
+        let mut many = Interner::default();
+        let joined = lex_in_pieces(text, &mut many, pieces);
+        let split = lex_in(text, &mut many, pieces);
+        match (&whole, &split) {
+            (Ok(a), Ok(b)) => {
+                assert_eq!(a.tokens, b.tokens, "{text:?} in {pieces}");
+                assert_eq!(a.strings, b.strings, "{text:?} in {pieces}");
+                assert_eq!(a.vectors, b.vectors, "{text:?} in {pieces}");
+            }
+            (Err(a), Err(b)) => assert_eq!(a, b, "{text:?} in {pieces}"),
+            _ => panic!("{text:?} in {pieces}: one fails, the other not"),
+        }
+        assert_eq!(one.len(), many.len());
+        for k in 0..one.len() as u32 {
+            assert_eq!(one.name(Sym(k)), many.name(Sym(k)));
+        }
+        joined.is_some()
+    }
+
+    #[test]
+    fn a_text_lexed_in_pieces_gives_the_tokens_of_one_piece() {
+        // Lines that leave a line start inside a comment, a string or a
+        // vector literal, or put `<` after an operand.
+        let lines = [
+            "#declare A = <1,\n2, 3>;\n",
+            "/* a\n b */ x\n",
+            "/* /* nested\n */ still\n */ y\n",
+            "\"two\nlines\" z\n",
+            "A\n<1, 2>\n",
+            "f(1)\n<3,4>\n",
+            "B[2]\n< 1, 2 >\n",
+            "\"s\"\n<1,1>\n",
+            "// note <1,2>\n",
+            "  \n",
+            "sphere { <0,0,0>, 1 pigment { rgb <1, 0.5, 0.25> } }\n",
+            "#declare Thing_2 = 1.5e3 + .5;\n",
+            "3\n",
+        ];
+        let mut seed = 7u32;
+        let mut joined = 0;
+        for round in 0..400 {
+            let mut text = String::new();
+            for _ in 0..2 + round % 30 {
+                seed = seed.wrapping_mul(1_103_515_245).wrapping_add(12_345);
+                text.push_str(lines[(seed >> 16) as usize % lines.len()]);
+            }
+            for pieces in 2..6 {
+                joined += usize::from(same_in_pieces(&text, pieces));
+            }
+        }
+        assert!(joined > 400, "pieces joined only {joined} times of 1600");
+    }
+
+    #[test]
+    fn errors_in_pieces_are_the_errors_of_one_piece() {
+        for text in [
+            "a\nb\n\"open\nc\nd\n",
+            "a\n/* open\nb\nc\n",
+            "a\nb\n\u{1}\nc\n",
+            "\u{1}\na\nb\n\"open\n",
+        ] {
+            for pieces in 2..5 {
+                same_in_pieces(text, pieces);
+            }
+        }
     }
 
     #[test]

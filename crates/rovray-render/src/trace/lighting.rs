@@ -7,7 +7,7 @@
 
 use super::{interior_fade, metallic_tint, Tracer};
 use crate::interior::InteriorStack;
-use crate::intersect::closest_item_hit;
+use crate::intersect::{closest_item_hit, CachedBlocker};
 use crate::pigment;
 use crate::prepare::PreparedScene;
 use crate::ray::{Ray, RayKind};
@@ -433,27 +433,21 @@ impl Tracer<'_> {
             }
         }
         let level = usize::from(self.depth > 1);
+        let mut passed_over = None;
         if let Some(item) = self.shadow_cache.get(index).and_then(|c| c[level]) {
             let ray = Ray::new(p, l);
-            let hit = crate::intersect::item_hit(
-                self.prepared,
-                item,
-                &ray,
-                super::MIN_ISECT_DEPTH,
-                limit,
-                &mut self.scratch,
-            );
-            if let Some(h) = hit {
-                let leaf = &self.prepared.leaves[h.leaf as usize];
-                if self.prepared.materials[leaf.material as usize].opaque {
-                    return Rgb::BLACK;
-                }
+            let range = (super::MIN_ISECT_DEPTH, limit);
+            match crate::intersect::cached_blocker(self.prepared, item, &ray, range, &mut self.scratch) {
+                CachedBlocker::Blocks => return Rgb::BLACK,
+                CachedBlocker::Clear => passed_over = Some(item),
+                CachedBlocker::Unknown => {}
             }
         }
         let attenuated = light.media_attenuation && light.media_interaction;
         let fogged = attenuated && !self.scene.fogs.is_empty();
         let atmos = attenuated && !self.prepared.atmosphere.is_empty();
-        self.shadow_filter(p, l, limit, dist, lc, stack, (fogged, atmos), (index, level))
+        let cache = (index, level, passed_over);
+        self.shadow_filter(p, l, limit, dist, lc, stack, (fogged, atmos), cache)
     }
 
     /// The atmosphere's media over `[0, depth]` of a shadow ray.
@@ -482,7 +476,8 @@ impl Tracer<'_> {
     /// opaque objects, filtered by transparent ones, and dimmed by fog
     /// along hollow stretches by fog and the atmosphere's media when the
     /// light is attenuated by them (`fogged`, `atmos`); interior media dim
-    /// it always.
+    /// it always. `cache` is the light's shadow cache slot and the item its
+    /// test found clear along this ray.
     #[allow(clippy::too_many_arguments)]
     fn shadow_filter(
         &mut self,
@@ -493,8 +488,9 @@ impl Tracer<'_> {
         lc: Rgb,
         stack: &InteriorStack,
         (fogged, atmos): (bool, bool),
-        cache_slot: (usize, usize),
+        cache: (usize, usize, Option<u32>),
     ) -> Rgb {
+        let (light_index, level, mut passed_over) = cache;
         let prepared = self.prepared;
         let mut transparent_seen = false;
         let mut colour = lc;
@@ -506,14 +502,11 @@ impl Tracer<'_> {
         loop {
             let ray = Ray::new(origin, l);
             self.stats.shadow += 1;
-            let Some((hit, item)) = closest_item_hit(
-                prepared,
-                &ray,
-                RayKind::Shadow,
-                SHADOW_TOLERANCE,
-                remaining,
-                &mut self.scratch,
-            ) else {
+            let range = (SHADOW_TOLERANCE, remaining);
+            let found = closest_item_hit(prepared, &ray, RayKind::Shadow, range, passed_over, &mut self.scratch);
+            // Only the first ray starts where the cache test's did.
+            passed_over = None;
+            let Some((hit, item)) = found else {
                 if to_light > SHADOW_TOLERANCE && inside.is_hollow(&prepared.interior_hollow) {
                     if atmos {
                         self.shadow_atmosphere(&ray, to_light, &mut colour, &inside);
@@ -527,8 +520,8 @@ impl Tracer<'_> {
             let mat = &prepared.materials[prepared.leaves[hit.leaf as usize].material as usize];
             if mat.opaque {
                 if !transparent_seen {
-                    if let Some(c) = self.shadow_cache.get_mut(cache_slot.0) {
-                        c[cache_slot.1] = Some(item);
+                    if let Some(c) = self.shadow_cache.get_mut(light_index) {
+                        c[level] = Some(item);
                     }
                 }
                 return Rgb::BLACK;

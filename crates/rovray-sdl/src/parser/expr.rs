@@ -162,15 +162,12 @@ impl Parser {
     fn parse_logical(&mut self) -> PResult<Num> {
         let mut a = self.parse_relational()?;
         loop {
-            let t = self.next()?;
-            let and = match t.kind {
+            let and = match self.peek()?.kind {
                 TokenKind::Punct(Punct::Amp) => true,
                 TokenKind::Punct(Punct::Pipe) => false,
-                _ => {
-                    self.unget(t);
-                    return Ok(a);
-                }
+                _ => return Ok(a),
             };
+            self.next()?;
             let b = self.parse_relational()?;
             a = zip(a, b, |x, y| {
                 let (x, y) = (x.abs() > EPSILON, y.abs() > EPSILON);
@@ -202,11 +199,10 @@ impl Parser {
         }
         let mut a = self.parse_additive()?;
         loop {
-            let t = self.next()?;
-            let Some(op) = RelOp::of(&t) else {
-                self.unget(t);
+            let Some(op) = RelOp::of(&self.peek()?) else {
                 return Ok(a);
             };
+            self.next()?;
             let b = self.parse_additive()?;
             a = zip(a, b, |x, y| bool_num(op.apply(x, y)));
         }
@@ -216,15 +212,12 @@ impl Parser {
     pub(super) fn parse_additive(&mut self) -> PResult<Num> {
         let mut a = self.parse_term()?;
         loop {
-            let t = self.next()?;
-            let plus = match t.kind {
+            let plus = match self.peek()?.kind {
                 TokenKind::Punct(Punct::Plus) => true,
                 TokenKind::Punct(Punct::Minus) => false,
-                _ => {
-                    self.unget(t);
-                    return Ok(a);
-                }
+                _ => return Ok(a),
             };
+            self.next()?;
             let b = self.parse_term()?;
             a = zip(a, b, |x, y| if plus { x + y } else { x - y });
         }
@@ -233,13 +226,15 @@ impl Parser {
     fn parse_term(&mut self) -> PResult<Num> {
         let mut a = self.parse_factor()?;
         loop {
-            let t = self.next()?;
+            let t = self.peek()?;
             match t.kind {
                 TokenKind::Punct(Punct::Star) => {
+                    self.next()?;
                     let b = self.parse_factor()?;
                     a = zip(a, b, |x, y| x * y);
                 }
                 TokenKind::Punct(Punct::Slash) => {
+                    self.next()?;
                     let b = self.parse_factor()?;
                     let n = a.n.max(b.n);
                     if b.promote(n).v[..n as usize].contains(&0.0) {
@@ -247,10 +242,7 @@ impl Parser {
                     }
                     a = zip(a, b, |x, y| if y == 0.0 { f64::INFINITY } else { x / y });
                 }
-                _ => {
-                    self.unget(t);
-                    return Ok(a);
-                }
+                _ => return Ok(a),
             }
         }
     }
@@ -285,9 +277,7 @@ impl Parser {
 
     /// An optional `.member` after a primary.
     fn parse_member(&mut self, n: Num) -> PResult<Num> {
-        let dot = self.next()?;
-        if !dot.is(Punct::Dot) {
-            self.unget(dot);
+        if !self.accept(Punct::Dot)? {
             return Ok(n);
         }
         let m = self.next()?;

@@ -592,10 +592,7 @@ impl Parser {
     /// it (and giving it back again restore the same state): then looking
     /// at it needs neither `next` nor `unget`.
     fn given_back(&self) -> Option<Tok> {
-        self.pushback
-            .last()
-            .filter(|p| p.processed && !matches!(p.tok.kind, TokenKind::Punct(_)))
-            .map(|p| p.tok)
+        self.pushback.last().filter(|p| p.processed).map(|p| p.tok)
     }
 
     /// The kind of the raw token `k` places ahead in the current file or
@@ -639,8 +636,7 @@ impl Parser {
 
     /// Consumes the next token if it is the punctuation `p`.
     pub(super) fn accept(&mut self, p: Punct) -> PResult<bool> {
-        if self.given_back().is_some() {
-            // Not punctuation, so not `p`.
+        if self.given_back().is_some_and(|t| !t.is(p)) {
             return Ok(false);
         }
         let t = self.next()?;

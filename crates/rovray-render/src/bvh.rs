@@ -21,8 +21,8 @@ const TRAVERSAL_COST: f64 = 1.0;
 const MAX_DEPTH: usize = 64;
 
 /// A node as the build makes it: `count == 0` is an inner node whose
-/// children are the next node and `first`; otherwise the items
-/// `order[first..first + count]`.
+/// children are the next node and the node `first` places after it;
+/// otherwise the items `order[first..first + count]`.
 #[derive(Clone, Copy, Debug)]
 struct BvhNode {
     lo: DVec3,
@@ -332,39 +332,117 @@ impl Bvh {
 
 /// The tree over (at least one) `boxes` as the build makes it, and the
 /// items in tree order.
-fn build_nodes(boxes: &[Aabb]) -> (Vec<BvhNode>, Vec<u32>) {
+fn build_nodes(boxes: &[Aabb]) -> (Nodes, Vec<u32>) {
     let mut order: Vec<u32> = (0..boxes.len() as u32).collect();
     let extent = Extent::of(boxes, &order);
-    let mut nodes = Vec::new();
+    let mut nodes = Nodes::default();
     build_range(boxes, &mut order, 0, 0, extent, &mut nodes, &mut Scratch::default());
     (nodes, order)
 }
 
+/// The nodes of a build in the order made, in pieces, so that a subtree
+/// built on another thread is moved in whole rather than copied at every
+/// level above it. An inner node's `first` counts from the node itself
+/// (the next node is its first child).
+#[derive(Default)]
+struct Nodes {
+    pieces: Vec<Vec<BvhNode>>,
+    len: usize,
+}
+
+impl Nodes {
+    /// Appends a node; returns where it went, for [`Nodes::link`].
+    fn push(&mut self, node: BvhNode) -> (usize, usize) {
+        if self.pieces.is_empty() {
+            self.pieces.push(Vec::new());
+        }
+        let piece = self.pieces.len() - 1;
+        self.pieces[piece].push(node);
+        self.len += 1;
+        (piece, self.pieces[piece].len() - 1)
+    }
+
+    /// Points the inner node pushed at `slot` (the `at`-th node) at the
+    /// node that comes next.
+    fn link(&mut self, slot: (usize, usize), at: usize) {
+        self.pieces[slot.0][slot.1].first = (self.len - at) as u32;
+    }
+
+    /// Appends another list's nodes.
+    fn append(&mut self, other: Nodes) {
+        self.pieces.extend(other.pieces);
+        self.len += other.len;
+    }
+
+    /// Every node with its index, in order.
+    fn iter(&self) -> impl Iterator<Item = (usize, &BvhNode)> {
+        self.pieces.iter().flatten().enumerate()
+    }
+
+    /// Node `i` (`starts` holding where each piece starts).
+    fn get(&self, starts: &[usize], i: usize) -> &BvhNode {
+        let piece = starts.partition_point(|&s| s <= i) - 1;
+        &self.pieces[piece][i - starts[piece]]
+    }
+
+    /// Where each piece starts, for [`Nodes::get`].
+    fn starts(&self) -> Vec<usize> {
+        let mut at = 0;
+        self.pieces
+            .iter()
+            .map(|p| {
+                at += p.len();
+                at - p.len()
+            })
+            .collect()
+    }
+
+    /// One list, inner nodes' `first` made indices (the form the
+    /// reference build in the tests gives).
+    #[cfg(test)]
+    fn flatten(self) -> Vec<BvhNode> {
+        let mut out = Vec::with_capacity(self.len);
+        for piece in self.pieces {
+            for mut node in piece {
+                if node.count == 0 {
+                    node.first += out.len() as u32;
+                }
+                out.push(node);
+            }
+        }
+        out
+    }
+}
+
 /// The walk's form of a built tree: inner nodes only, each holding its
 /// children's boxes and references, numbered in the build's order.
-fn pack(nodes: &[BvhNode]) -> ((NodeRef, Aabb), Vec<Inner>) {
-    let mut inner_index = vec![0u32; nodes.len()];
+fn pack(nodes: &Nodes) -> ((NodeRef, Aabb), Vec<Inner>) {
+    let starts = nodes.starts();
+    let at = |i: usize| nodes.get(&starts, i);
+    let mut inner_index = vec![0u32; nodes.len];
     let mut count = 0;
-    for (i, n) in nodes.iter().enumerate() {
+    for (i, n) in nodes.iter() {
         if n.count == 0 {
             inner_index[i] = count;
             count += 1;
         }
     }
-    let refer = |i: usize| match nodes[i].count {
-        0 => NodeRef {
+    let refer = |i: usize| match at(i) {
+        n if n.count == 0 => NodeRef {
             first: inner_index[i],
             count: 0,
         },
-        count => NodeRef {
-            first: nodes[i].first,
-            count,
+        n => NodeRef {
+            first: n.first,
+            count: n.count,
         },
     };
-    let inner = (0..nodes.len())
-        .filter(|&i| nodes[i].count == 0)
-        .map(|i| {
-            let (a, b) = (&nodes[i + 1], &nodes[nodes[i].first as usize]);
+    let inner = nodes
+        .iter()
+        .filter(|(_, n)| n.count == 0)
+        .map(|(i, n)| {
+            let second = i + n.first as usize;
+            let (a, b) = (at(i + 1), at(second));
             let mut boxes = ChildBoxes::default();
             for axis in 0..3 {
                 boxes.lo[axis] = [a.lo[axis], b.lo[axis]];
@@ -372,17 +450,14 @@ fn pack(nodes: &[BvhNode]) -> ((NodeRef, Aabb), Vec<Inner>) {
             }
             Inner {
                 boxes,
-                child: [refer(i + 1), refer(nodes[i].first as usize)],
+                child: [refer(i + 1), refer(second)],
             }
         })
         .collect();
-    ((refer(0), (nodes[0].lo, nodes[0].hi)), inner)
+    let root = at(0);
+    ((refer(0), (root.lo, root.hi)), inner)
 }
 
-/// Appends the subtree over `order[..]` (whose items start at `offset` in
-/// the full order, at `depth`, with this extent) to `nodes`, links being
-/// indices into `nodes`. Big halves build on two threads, the second into
-/// a list of its own that is then moved in behind the first.
 /// Work space of the splits one thread makes, reused from split to split.
 #[derive(Default)]
 struct Scratch {
@@ -392,23 +467,27 @@ struct Scratch {
     second: Vec<u32>,
 }
 
+/// Appends the subtree over `order[..]` (whose items start at `offset` in
+/// the full order, at `depth`, with this extent) to `nodes`. Big halves
+/// build on two threads, the second into a list of its own that is then
+/// moved in behind the first.
 fn build_range(
     boxes: &[Aabb],
     order: &mut [u32],
     offset: usize,
     depth: usize,
     extent: Extent,
-    nodes: &mut Vec<BvhNode>,
+    nodes: &mut Nodes,
     scratch: &mut Scratch,
 ) {
     let n = order.len();
-    let leaf = |nodes: &mut Vec<BvhNode>| {
+    let leaf = |nodes: &mut Nodes| {
         nodes.push(BvhNode {
             lo: extent.bounds.0,
             hi: extent.bounds.1,
             first: offset as u32,
             count: n as u32,
-        })
+        });
     };
     if n <= MAX_LEAF || depth + 2 >= MAX_DEPTH {
         return leaf(nodes);
@@ -416,8 +495,8 @@ fn build_range(
     let Some((mid, left_extent, right_extent)) = split(boxes, order, extent, scratch) else {
         return leaf(nodes);
     };
-    let at = nodes.len();
-    nodes.push(BvhNode {
+    let at = nodes.len;
+    let slot = nodes.push(BvhNode {
         lo: extent.bounds.0,
         hi: extent.bounds.1,
         first: 0,
@@ -428,23 +507,17 @@ fn build_range(
         let ((), right_nodes) = rayon::join(
             || build_range(boxes, left, offset, depth + 1, left_extent, nodes, scratch),
             || {
-                let mut sub = Vec::new();
+                let mut sub = Nodes::default();
                 let mut own = Scratch::default();
                 build_range(boxes, right, offset + mid, depth + 1, right_extent, &mut sub, &mut own);
                 sub
             },
         );
-        let base = nodes.len() as u32;
-        nodes[at].first = base;
-        nodes.extend(right_nodes.into_iter().map(|mut node| {
-            if node.count == 0 {
-                node.first += base;
-            }
-            node
-        }));
+        nodes.link(slot, at);
+        nodes.append(right_nodes);
     } else {
         build_range(boxes, left, offset, depth + 1, left_extent, nodes, scratch);
-        nodes[at].first = nodes.len() as u32;
+        nodes.link(slot, at);
         build_range(boxes, right, offset + mid, depth + 1, right_extent, nodes, scratch);
     }
 }
@@ -778,6 +851,7 @@ mod tests {
         boxes.extend(unit_boxes(3000));
         for set in [&boxes[..], &boxes[..37], &boxes[19_900..20_300], &boxes[20_000..]] {
             let (built, built_order) = build_nodes(set);
+            let built = built.flatten();
             let (nodes, order) = reference_build(set);
             assert_eq!(built_order, order);
             assert_eq!(built.len(), nodes.len());
@@ -829,6 +903,7 @@ mod tests {
             })
             .collect();
         let (nodes, order) = build_nodes(&boxes);
+        let nodes = nodes.flatten();
         let bvh = Bvh::build(&boxes);
         let mut stack = TraversalStack::new();
         for k in 0..300 {

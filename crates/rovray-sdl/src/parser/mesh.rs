@@ -2,11 +2,12 @@
 //! are precomputed as POV-Ray does while parsing: points and normals in
 //! single precision, shared by hashing (mesh) or as listed (mesh2).
 
-use super::stream::Tok;
+use super::stream::{ItemEnd, Tok};
 use super::{PResult, Parser};
 use crate::keywords::Keyword;
 use crate::lexer::{Punct, TokenKind};
 use crate::value::Value;
+use rayon::prelude::*;
 use rovray_scene::glam::{DVec3, Vec3};
 use rovray_scene::{mesh_triangle_frame, MeshData, MeshTriangle, Object, Shape, Texture, Transform, TriangleCorners};
 use std::collections::HashMap;
@@ -140,6 +141,15 @@ fn index_triple(v: DVec3) -> [u32; 3] {
         }
     };
     [index(v.x), index(v.y), index(v.z)]
+}
+
+/// How a mesh2 list's plain vector literals end and become items, for
+/// the lists whose items may be taken straight from the tokens.
+type PlainItems<T> = Option<(ItemEnd, fn([f64; 3]) -> T)>;
+
+/// [`index_triple`] of a vector literal's components.
+fn triple_of(c: [f64; 3]) -> [u32; 3] {
+    index_triple(DVec3::from(c))
 }
 
 /// A normal POV-Ray accepts in a mesh: an all-zero one becomes x.
@@ -340,14 +350,30 @@ impl Parser {
         self.finish_object(obj, kw, "mesh")
     }
 
-    /// `{ n, item, item, … }` of a mesh2 list.
-    fn mesh2_list<T>(&mut self, what: &str, mut item: impl FnMut(&mut Self) -> PResult<T>) -> PResult<Vec<T>> {
+    /// `{ n, item, item, … }` of a mesh2 list. `item` reads item `i`;
+    /// with `plain`, runs of plain vector literals are taken from the
+    /// tokens directly (what `item` would read: they must end as `plain`
+    /// says) and made into items by its function.
+    fn mesh2_list<T>(
+        &mut self,
+        what: &str,
+        plain: PlainItems<T>,
+        mut item: impl FnMut(&mut Self, usize) -> PResult<T>,
+    ) -> PResult<Vec<T>> {
         self.expect_open(what)?;
-        let n = self.parse_float()? as i64;
-        let mut v = Vec::with_capacity(n.clamp(0, 1 << 20) as usize);
-        for _ in 0..n.max(0) {
+        let n = (self.parse_float()? as i64).max(0) as u64;
+        let mut v = Vec::with_capacity(n.min(1 << 20) as usize);
+        while (v.len() as u64) < n {
+            if let Some((end, make)) = plain {
+                let left = (n - v.len() as u64).min(usize::MAX as u64) as usize;
+                self.plain_list_vectors(left, end, |c| v.push(make(c)));
+                if v.len() as u64 == n {
+                    break;
+                }
+            }
             self.opt_comma()?;
-            v.push(item(self)?);
+            let i = v.len();
+            v.push(item(self, i)?);
         }
         self.opt_comma()?;
         self.expect(Punct::RBrace)?;
@@ -367,19 +393,22 @@ impl Parser {
         let mut normals: Vec<DVec3> = Vec::new();
         let mut uvs: Vec<[f64; 2]> = Vec::new();
         let mut textures: Vec<Arc<Texture>> = Vec::new();
+        let vectors = Some((ItemEnd::CommaOrBrace, DVec3::from as fn([f64; 3]) -> DVec3));
         loop {
             let t = self.next()?;
             match t.keyword() {
-                Some(VertexVectors) => vertices = Some(self.mesh2_list("vertex_vectors", |p| p.parse_vector())?),
-                Some(NormalVectors) => normals = self.mesh2_list("normal_vectors", |p| p.parse_vector())?,
+                Some(VertexVectors) => {
+                    vertices = Some(self.mesh2_list("vertex_vectors", vectors, |p, _| p.parse_vector())?)
+                }
+                Some(NormalVectors) => normals = self.mesh2_list("normal_vectors", vectors, |p, _| p.parse_vector())?,
                 Some(UvVectors) => {
-                    uvs = self.mesh2_list("uv_vectors", |p| {
+                    uvs = self.mesh2_list("uv_vectors", None, |p, _| {
                         let v = p.parse_vector()?;
                         Ok([v.x, v.y])
                     })?
                 }
                 Some(TextureList) => {
-                    textures = self.mesh2_list("texture_list", |p| {
+                    textures = self.mesh2_list("texture_list", None, |p, _| {
                         p.expect_keyword(Keyword::Texture)?;
                         p.expect_open("texture")?;
                         Ok(Arc::new(p.parse_texture_body()?))
@@ -402,8 +431,7 @@ impl Parser {
         self.expect_keyword(FaceIndices)?;
         // Texture indices are kept only once a face has some.
         let mut face_textures: Vec<([i32; 3], usize)> = Vec::new();
-        let mut face_count = 0usize;
-        let faces = self.mesh2_list("face_indices", |p| {
+        let faces = self.mesh2_list("face_indices", Some((ItemEnd::NextItemOrBrace, triple_of)), |p, i| {
             let v = p.parse_vector()?;
             let mut tex = [-1i32; 3];
             let mut count = 0;
@@ -438,11 +466,10 @@ impl Parser {
                     p.unget(next);
                 }
             }
-            if count > 0 || !face_textures.is_empty() {
-                face_textures.resize(face_count, ([-1; 3], 0));
+            if count > 0 {
+                face_textures.resize(i, ([-1; 3], 0));
                 face_textures.push((tex, count));
             }
-            face_count += 1;
             Ok(index_triple(v))
         })?;
         if faces.is_empty() {
@@ -450,13 +477,16 @@ impl Parser {
         }
         let mut uv_indices: Option<Vec<[u32; 3]>> = None;
         let mut normal_indices: Option<Vec<[u32; 3]>> = None;
-        let triple = |p: &mut Self| Ok(index_triple(p.parse_vector()?));
+        let triple = |p: &mut Self, _| Ok(index_triple(p.parse_vector()?));
+        let triples = Some((ItemEnd::CommaOrBrace, triple_of as fn([f64; 3]) -> [u32; 3]));
         loop {
             let t = self.next()?;
             match t.keyword() {
-                Some(UvIndices) if uv_indices.is_none() => uv_indices = Some(self.mesh2_list("uv_indices", triple)?),
+                Some(UvIndices) if uv_indices.is_none() => {
+                    uv_indices = Some(self.mesh2_list("uv_indices", triples, triple)?)
+                }
                 Some(NormalIndices) if normal_indices.is_none() => {
-                    normal_indices = Some(self.mesh2_list("normal_indices", triple)?)
+                    normal_indices = Some(self.mesh2_list("normal_indices", triples, triple)?)
                 }
                 _ => {
                     self.unget(t);
@@ -507,33 +537,43 @@ impl Parser {
             inside_vector: solid_direction(inside_vector),
             ..MeshData::default()
         };
-        for (i, f) in faces.iter().enumerate() {
-            let (tex, count) = face_textures.get(i).copied().unwrap_or(([-1; 3], 0));
+        let face_texture = |i: usize| face_textures.get(i).copied().unwrap_or(([-1; 3], 0));
+        let uv_of = |i: usize, f: [u32; 3]| match &uv_indices {
+            Some(u) => u[i],
+            None if uv_from_faces => f,
+            None => [0; 3],
+        };
+        let normals_of = |i: usize, f: [u32; 3]| match &normal_indices {
+            Some(n) => n.get(i).copied(),
+            None if normals_from_faces => Some(f),
+            None => None,
+        };
+        // The checks first, face by face: the first bad face is reported.
+        for (i, &f) in faces.iter().enumerate() {
+            let (tex, count) = face_texture(i);
             if f.iter().any(|&x| x >= nv) {
                 return self.err(kw.span, "Mesh face index out of range.");
             }
             if tex[..count].iter().any(|&t| t < 0 || t as i64 >= ntex) {
                 return self.err(kw.span, "Texture index out of range in mesh2.");
             }
-            let uv = match &uv_indices {
-                Some(u) => u[i],
-                None if uv_from_faces => *f,
-                None => [0; 3],
-            };
-            if uv.iter().any(|&x| x >= nuv) {
+            if uv_of(i, f).iter().any(|&x| x >= nuv) {
                 return self.err(kw.span, "Mesh UV index out of range.");
             }
+            if normals_of(i, f).is_some_and(|ni| ni.iter().any(|&x| x >= nn)) {
+                return self.err(kw.span, "Mesh normal index out of range.");
+            }
+        }
+        // Then the precomputation, on all threads, a chunk at a time so
+        // that little is held beside the mesh. Face `i` gets normal slot
+        // `nn + i`: the listed normals, then one per face.
+        let face = |data: &MeshData, i: usize| {
+            let f = faces[i];
+            let (tex, count) = face_texture(i);
+            let uv = uv_of(i, f);
             let pts = f.map(|x| data.vertices[x as usize].as_dvec3());
-            let ni = match &normal_indices {
-                Some(n) => n.get(i).copied(),
-                None if normals_from_faces => Some(*f),
-                None => None,
-            };
-            let (smooth, n) = match ni {
+            let (smooth, n) = match normals_of(i, f) {
                 Some(ni) => {
-                    if ni.iter().any(|&x| x >= nn) {
-                        return self.err(kw.span, "Mesh normal index out of range.");
-                    }
                     let ns = ni.map(|x| data.normals[x as usize].as_dvec3());
                     let l1 = (ns[0] - ns[1]).length_squared();
                     let l2 = (ns[0] - ns[2]).length_squared();
@@ -541,19 +581,17 @@ impl Parser {
                 }
                 None => (false, [0; 3]),
             };
-            let normal_slot = data.normals.len() as u32;
+            let normal_slot = nn + i as u32;
             let three = count == 3;
-            let p = *f;
-            let (tri, corners) = match mesh_triangle_frame(pts[0], pts[1], pts[2]) {
+            match mesh_triangle_frame(pts[0], pts[1], pts[2]) {
                 Some(frame) => {
-                    data.normals.push(frame.normal.as_vec3());
-                    make_triangle(p, n, uv, normal_slot, tex, three, smooth, &frame)
+                    let (tri, corners) = make_triangle(f, n, uv, normal_slot, tex, three, smooth, &frame);
+                    (frame.normal.as_vec3(), tri, corners)
                 }
                 // Degenerate faces stay, with a zero normal no ray can hit.
                 None => {
-                    data.normals.push(Vec3::ZERO);
                     let tri = MeshTriangle {
-                        p,
+                        p: f,
                         normal: normal_slot,
                         smooth: false,
                         three_textures: three,
@@ -567,10 +605,24 @@ impl Parser {
                         uv,
                         textures: tex,
                     };
-                    (tri, corners)
+                    (Vec3::ZERO, tri, corners)
                 }
-            };
-            data.push_triangle(tri, corners);
+            }
+        };
+        const CHUNK: usize = 1 << 13;
+        let mut built = Vec::with_capacity(CHUNK.min(faces.len()));
+        data.normals.reserve(faces.len());
+        for start in (0..faces.len()).step_by(CHUNK) {
+            let range = start..(start + CHUNK).min(faces.len());
+            range
+                .into_par_iter()
+                .with_min_len(1024)
+                .map(|i| face(&data, i))
+                .collect_into_vec(&mut built);
+            for (normal, tri, corners) in built.drain(..) {
+                data.normals.push(normal);
+                data.push_triangle(tri, corners);
+            }
         }
         let obj = Object::new(Shape::Mesh(Arc::new(data)), kw.span);
         self.finish_object(obj, kw, "mesh2")

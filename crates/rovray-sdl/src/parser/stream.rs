@@ -52,6 +52,16 @@ pub(super) enum CursorKind {
     Macro { name: String, call: Span },
 }
 
+/// What must follow a list item [`Parser::plain_list_vectors`] takes.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum ItemEnd {
+    /// `,` or `}`.
+    CommaOrBrace,
+    /// `}`, or `,` and then the next vector literal or `}`: no optional
+    /// values (a face's texture indices) follow the item.
+    NextItemOrBrace,
+}
+
 /// A read position in one file's tokens.
 pub(super) struct Cursor {
     pub file: FileId,
@@ -622,6 +632,57 @@ impl Parser {
         let v = Num::vector(self.sources.get(c.file).vector(at, n)).promote(3);
         self.last_ident = None;
         Some(DVec3::new(v.v[0], v.v[1], v.v[2]))
+    }
+
+    /// Consumes up to `max` list items `[,] <x, y, z>` straight from the raw
+    /// tokens while each is a three-component vector literal followed by
+    /// `,` or `}` (with [`ItemEnd::NextItemOrBrace`], a `,` followed by the
+    /// next vector literal or `}`), handing each to `take`: what an optional
+    /// comma and the item's expression would read there, without the
+    /// directive-aware stream (commas and literals run no directive).
+    pub(super) fn plain_list_vectors(&mut self, max: usize, end: ItemEnd, mut take: impl FnMut([f64; 3])) {
+        if !self.pushback.is_empty() || max == 0 {
+            return;
+        }
+        let Some(c) = self.cursors.last_mut() else {
+            return;
+        };
+        let source = self.sources.get(c.file);
+        let (tokens, stop) = (&c.tokens, c.end);
+        let kind = |k: usize| (k < stop).then(|| tokens[k].kind);
+        let (mut pos, mut taken) = (c.pos, 0);
+        while taken < max {
+            let at = if kind(pos) == Some(TokenKind::Punct(Punct::Comma)) {
+                pos + 1
+            } else {
+                pos
+            };
+            let Some(TokenKind::Vector { at: first, n: 3 }) = kind(at) else {
+                break;
+            };
+            let ends = match kind(at + 1) {
+                Some(TokenKind::Punct(Punct::RBrace)) => true,
+                Some(TokenKind::Punct(Punct::Comma)) => {
+                    end == ItemEnd::CommaOrBrace
+                        || matches!(
+                            kind(at + 2),
+                            Some(TokenKind::Vector { .. } | TokenKind::Punct(Punct::RBrace))
+                        )
+                }
+                _ => false,
+            };
+            if !ends {
+                break;
+            }
+            let v = source.vector(first, 3);
+            take([v[0], v[1], v[2]]);
+            pos = at + 1;
+            taken += 1;
+        }
+        if taken > 0 {
+            c.pos = pos;
+            self.last_ident = None;
+        }
     }
 
     /// The next token, left in the stream.

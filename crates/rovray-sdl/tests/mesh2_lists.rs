@@ -1,0 +1,74 @@
+//! mesh2 lists: items that are plain vector literals, which the parser
+//! takes straight from the tokens, read as the same items written as
+//! expressions, whatever stands around them (directives, macro calls,
+//! missing commas, face texture indices).
+
+use rovray_scene::{MeshData, Shape};
+use rovray_sdl::{parse_text, ParseOptions};
+
+fn mesh(src: &str) -> MeshData {
+    let out = parse_text(src, "test.pov", ParseOptions::default());
+    let scene = match out.result {
+        Ok(scene) => scene,
+        Err(d) => panic!("parse failed: {}", d.render(&out.sources)),
+    };
+    match &scene.objects[0].shape {
+        Shape::Mesh(data) => (**data).clone(),
+        _ => panic!("not a mesh"),
+    }
+}
+
+/// The scene with every `<…>` item of `items` written as `<…>+0`, an
+/// expression no fast path takes.
+fn as_expressions(items: &str) -> String {
+    items.replace('>', ">+0")
+}
+
+const MACROS: &str = "#version 3.7;\n#macro V(A) <A, 1, 2> #end\n#macro Two() <0, 0, 0>, <1, 0, 0> #end\n";
+
+#[test]
+fn plain_list_items_read_as_the_same_items_written_as_expressions() {
+    let lists = [
+        // A macro call, a trailing comma.
+        "vertex_vectors { 7, <0, 0, 0>, <1, 0, 0>, <0, 1, 0>, V(3), <1, 1, 0>, <0, 0, 1>, <1, 0, 1>, }",
+        // A list split by a directive, and ending inside a macro body.
+        "normal_vectors { 5, <0, 1, 0> #if (1) , <1, 1, 0> #end , <0, 1, 1>, Two() }",
+        "texture_list { 2, texture { pigment { rgb 1 } } texture { pigment { rgb 0.5 } } }",
+        // Faces with one and three texture indices, one without a comma
+        // before the next face, truncated indices.
+        "face_indices { 6, <0, 1, 2>, <1, 4, 2>, 1, <0, 2, 5> <2, 4, 6>, 0, 1, 0, <3.7, 1, 4>, <1, 5, 6> }",
+        "normal_indices { 6, <0, 1, 2>, <1, 2, 3>, <0, 1, 2>, <3, 2, 1> <0, 0, 1>, <1, 1, 1> }",
+    ];
+    let plain = format!("{MACROS}mesh2 {{ {} }}", lists.join("\n"));
+    let expressions = format!(
+        "{MACROS}mesh2 {{ {} }}",
+        lists
+            .map(|l| if l.starts_with("texture_list") {
+                l.to_string()
+            } else {
+                as_expressions(l)
+            })
+            .join("\n")
+    );
+    assert_ne!(plain, expressions);
+    let a = mesh(&plain);
+    assert_eq!(a.vertices.len(), 7);
+    assert_eq!(a.vertices[3], rovray_scene::glam::Vec3::new(3.0, 1.0, 2.0));
+    assert_eq!(a.triangles.len(), 6);
+    assert_eq!(a.texture_indices[1], [1, -1, -1]);
+    // Three textures, in the corners' order (which the orientation swap may change).
+    let mut three = a.texture_indices[3];
+    three.sort();
+    assert_eq!(three, [0, 0, 1]);
+    assert_eq!(a, mesh(&expressions));
+}
+
+#[test]
+fn a_face_count_short_of_the_faces_written_stops_the_list_where_povray_does() {
+    let src = "#version 3.7;\nmesh2 { vertex_vectors { 3, <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } face_indices { 1, <0, 1, 2>, <0, 2, 1> } }";
+    let out = parse_text(src, "test.pov", ParseOptions::default());
+    let Err(d) = out.result else {
+        panic!("expected an error")
+    };
+    assert!(d.message.contains("'}'"), "{}", d.message);
+}

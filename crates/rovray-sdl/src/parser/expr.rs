@@ -268,8 +268,7 @@ impl Parser {
                 Ok(zip(n, Num::float(0.0), |x, _| bool_num(x.abs() <= EPSILON)))
             }
             _ => {
-                self.unget(t);
-                let p = self.parse_primary()?;
+                let p = self.parse_primary_from(t)?;
                 self.parse_member(p)
             }
         }
@@ -303,8 +302,15 @@ impl Parser {
         Ok(Num::float(n.v[index]))
     }
 
-    fn parse_primary(&mut self) -> PResult<Num> {
-        let t = self.next_expanded()?;
+    /// A primary starting at token `t`.
+    fn parse_primary_from(&mut self, mut t: Tok) -> PResult<Num> {
+        // A macro call held back where directives were blocked expands here.
+        if let TokenKind::Ident(sym) = t.kind {
+            if matches!(self.scopes.lookup(sym), Some(Value::Macro(_))) {
+                self.unget(t);
+                t = self.next_expanded()?;
+            }
+        }
         match t.kind {
             TokenKind::Number(x) => Ok(Num::float(x)),
             TokenKind::Punct(Punct::LParen) => {

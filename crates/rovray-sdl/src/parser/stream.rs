@@ -685,9 +685,32 @@ impl Parser {
         }
     }
 
+    /// The raw token at the read position when nothing is given back and
+    /// reading it runs nothing (no directive, identifier lookup, or end of
+    /// a file or macro body): then `next` returns it as it stands, and
+    /// looking at it needs neither `next` nor `unget`.
+    fn plain_ahead(&self) -> Option<Tok> {
+        if !self.pushback.is_empty() {
+            return None;
+        }
+        let c = self.cursors.last()?;
+        if c.pos >= c.end {
+            return None;
+        }
+        let t = c.tokens[c.pos];
+        match t.kind {
+            TokenKind::Punct(Punct::Hash) | TokenKind::Ident(_) | TokenKind::Eof => None,
+            kind => Some(Tok {
+                kind,
+                span: Span::new(c.file, t.start, t.end),
+                index: c.pos as u32,
+            }),
+        }
+    }
+
     /// The next token, left in the stream.
     pub(super) fn peek(&mut self) -> PResult<Tok> {
-        if let Some(t) = self.given_back() {
+        if let Some(t) = self.given_back().or_else(|| self.plain_ahead()) {
             return Ok(t);
         }
         let t = self.next()?;
@@ -697,7 +720,11 @@ impl Parser {
 
     /// Consumes the next token if it is the punctuation `p`.
     pub(super) fn accept(&mut self, p: Punct) -> PResult<bool> {
-        if self.given_back().is_some_and(|t| !t.is(p)) {
+        if self
+            .given_back()
+            .or_else(|| self.plain_ahead())
+            .is_some_and(|t| !t.is(p))
+        {
             return Ok(false);
         }
         let t = self.next()?;
@@ -711,7 +738,11 @@ impl Parser {
 
     /// Consumes the next token if it is the keyword `k`.
     pub(super) fn accept_kw(&mut self, k: Keyword) -> PResult<Option<Tok>> {
-        if self.given_back().is_some_and(|t| !t.is_kw(k)) {
+        if self
+            .given_back()
+            .or_else(|| self.plain_ahead())
+            .is_some_and(|t| !t.is_kw(k))
+        {
             return Ok(None);
         }
         let t = self.next()?;

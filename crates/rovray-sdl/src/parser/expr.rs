@@ -34,13 +34,20 @@ enum RelOp {
 
 impl RelOp {
     fn of(t: &Tok) -> Option<RelOp> {
-        Some(match t.kind {
-            TokenKind::Punct(Punct::Lt) => RelOp::Lt,
-            TokenKind::Punct(Punct::Le) => RelOp::Le,
-            TokenKind::Punct(Punct::Eq) => RelOp::Eq,
-            TokenKind::Punct(Punct::Ne) => RelOp::Ne,
-            TokenKind::Punct(Punct::Ge) => RelOp::Ge,
-            TokenKind::Punct(Punct::Gt) => RelOp::Gt,
+        match t.kind {
+            TokenKind::Punct(p) => RelOp::of_punct(Some(p)),
+            _ => None,
+        }
+    }
+
+    fn of_punct(p: Option<Punct>) -> Option<RelOp> {
+        Some(match p? {
+            Punct::Lt => RelOp::Lt,
+            Punct::Le => RelOp::Le,
+            Punct::Eq => RelOp::Eq,
+            Punct::Ne => RelOp::Ne,
+            Punct::Ge => RelOp::Ge,
+            Punct::Gt => RelOp::Gt,
             _ => return None,
         })
     }
@@ -162,9 +169,9 @@ impl Parser {
     fn parse_logical(&mut self) -> PResult<Num> {
         let mut a = self.parse_relational()?;
         loop {
-            let and = match self.peek()?.kind {
-                TokenKind::Punct(Punct::Amp) => true,
-                TokenKind::Punct(Punct::Pipe) => false,
+            let and = match self.peek_punct()? {
+                Some(Punct::Amp) => true,
+                Some(Punct::Pipe) => false,
                 _ => return Ok(a),
             };
             self.next()?;
@@ -177,8 +184,7 @@ impl Parser {
     }
 
     pub(super) fn starts_string(&mut self) -> PResult<bool> {
-        let t = self.peek()?;
-        Ok(match t.kind {
+        Ok(match self.peek_kind()? {
             TokenKind::Str(_) => true,
             TokenKind::Keyword(k) => is_string_function(k),
             TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Str(_))),
@@ -199,7 +205,7 @@ impl Parser {
         }
         let mut a = self.parse_additive()?;
         loop {
-            let Some(op) = RelOp::of(&self.peek()?) else {
+            let Some(op) = RelOp::of_punct(self.peek_punct()?) else {
                 return Ok(a);
             };
             self.next()?;
@@ -212,9 +218,9 @@ impl Parser {
     pub(super) fn parse_additive(&mut self) -> PResult<Num> {
         let mut a = self.parse_term()?;
         loop {
-            let plus = match self.peek()?.kind {
-                TokenKind::Punct(Punct::Plus) => true,
-                TokenKind::Punct(Punct::Minus) => false,
+            let plus = match self.peek_punct()? {
+                Some(Punct::Plus) => true,
+                Some(Punct::Minus) => false,
                 _ => return Ok(a),
             };
             self.next()?;
@@ -226,15 +232,14 @@ impl Parser {
     fn parse_term(&mut self) -> PResult<Num> {
         let mut a = self.parse_factor()?;
         loop {
-            let t = self.peek()?;
-            match t.kind {
-                TokenKind::Punct(Punct::Star) => {
+            match self.peek_punct()? {
+                Some(Punct::Star) => {
                     self.next()?;
                     let b = self.parse_factor()?;
                     a = zip(a, b, |x, y| x * y);
                 }
-                TokenKind::Punct(Punct::Slash) => {
-                    self.next()?;
+                Some(Punct::Slash) => {
+                    let t = self.next()?;
                     let b = self.parse_factor()?;
                     let n = a.n.max(b.n);
                     if b.promote(n).v[..n as usize].contains(&0.0) {

@@ -233,7 +233,29 @@ impl Parser {
 
     /// The next token of the current cursor, without directive handling.
     /// Macro bodies and include files that end are closed on the way.
+    #[inline]
     pub(super) fn next_raw(&mut self) -> PResult<Tok> {
+        // Mostly a token follows in the same cursor.
+        if let Some(c) = self.cursors.last_mut() {
+            if c.pos < c.end {
+                let t = c.tokens[c.pos];
+                if t.kind != TokenKind::Eof {
+                    c.pos += 1;
+                    return Ok(Tok {
+                        kind: t.kind,
+                        span: Span::new(c.file, t.start, t.end),
+                        index: c.pos as u32 - 1,
+                    });
+                }
+            }
+        }
+        self.next_raw_at_an_end()
+    }
+
+    /// [`Parser::next_raw`] where a cursor ends or its file's `Eof` is next.
+    #[cold]
+    #[inline(never)]
+    fn next_raw_at_an_end(&mut self) -> PResult<Tok> {
         loop {
             let c = self.cursors.last_mut().expect("a cursor is open");
             if c.pos >= c.end {
@@ -367,7 +389,55 @@ impl Parser {
 
     /// The next token for the parser: directives are executed and macro
     /// calls expanded before it is returned.
+    #[inline]
     pub(super) fn next(&mut self) -> PResult<Tok> {
+        // Mostly the token is one given back as it was read, or one whose
+        // reading runs nothing (no directive, lookup or end of a cursor).
+        match self.pushback.last() {
+            Some(p) if p.processed => {
+                let tok = p.tok;
+                self.pushback.pop();
+                return Ok(tok);
+            }
+            Some(_) => {}
+            None => {
+                if let Some(c) = self.cursors.last_mut() {
+                    if c.pos < c.end {
+                        let t = c.tokens[c.pos];
+                        if !matches!(
+                            t.kind,
+                            TokenKind::Eof
+                                | TokenKind::Ident(_)
+                                | TokenKind::Punct(
+                                    Punct::Hash
+                                        | Punct::LBrace
+                                        | Punct::RBrace
+                                        | Punct::LParen
+                                        | Punct::RParen
+                                        | Punct::LBracket
+                                        | Punct::RBracket
+                                )
+                        ) {
+                            c.pos += 1;
+                            self.last_ident = None;
+                            return Ok(Tok {
+                                kind: t.kind,
+                                span: Span::new(c.file, t.start, t.end),
+                                index: c.pos as u32 - 1,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        self.next_processed()
+    }
+
+    /// [`Parser::next`] for tokens that may run something: brackets
+    /// (counted), directives, identifiers (arrays, macro calls,
+    /// unsupported values) and the ends of cursors.
+    #[inline(never)]
+    fn next_processed(&mut self) -> PResult<Tok> {
         loop {
             let (tok, processed) = match self.pushback.pop() {
                 Some(p) => (p.tok, p.processed),
@@ -706,6 +776,30 @@ impl Parser {
                 index: c.pos as u32,
             }),
         }
+    }
+
+    /// The kind of the next token: what `peek` shows, found without making
+    /// a token where reading runs nothing (the expression levels look for
+    /// their operators after every operand).
+    #[inline]
+    pub(super) fn peek_kind(&mut self) -> PResult<TokenKind> {
+        Ok(match (self.pushback.last(), self.cursors.last()) {
+            (Some(p), _) if p.processed => p.tok.kind,
+            (None, Some(c)) if c.pos < c.end => match c.tokens[c.pos].kind {
+                TokenKind::Punct(Punct::Hash) | TokenKind::Ident(_) | TokenKind::Eof => self.peek()?.kind,
+                kind => kind,
+            },
+            _ => self.peek()?.kind,
+        })
+    }
+
+    /// The punctuation the next token is, if it is one ([`Parser::peek_kind`]).
+    #[inline]
+    pub(super) fn peek_punct(&mut self) -> PResult<Option<Punct>> {
+        Ok(match self.peek_kind()? {
+            TokenKind::Punct(p) => Some(p),
+            _ => None,
+        })
     }
 
     /// The next token, left in the stream.

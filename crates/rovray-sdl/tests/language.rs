@@ -37,6 +37,28 @@ fn precedence_and_associativity() {
 }
 
 #[test]
+fn a_lone_number_or_identifier_ends_where_the_grammar_ends_it() {
+    let d = |body: &str| debug(&format!("#version 3.7; #declare A = 3; #declare V = <1, 2, 3>; {body}"));
+    // Operators after the operand keep it going, at every level.
+    assert_eq!(d("#debug str(A.x, 0, 0)"), "3");
+    assert_eq!(d("#debug str(V.y, 0, 0)"), "2");
+    assert_eq!(d("#debug str((A = 3), 0, 0)"), "1");
+    assert_eq!(d("#debug str((A ? 5 : 6), 0, 0)"), "5");
+    assert_eq!(d("#debug str((0 | A), 0, 0)"), "1");
+    assert_eq!(d("#debug str((A > 2 & 1), 0, 0)"), "1");
+    assert_eq!(d("#if (A < 4) #debug \"lt\" #end"), "lt");
+    // And end it: `>` of a vector, `:` of a conditional, `;`, keywords.
+    assert_eq!(d("#declare W = <A, A-1, 2>; #debug vstr(3, W, \",\", 0, 0)"), "3,2,2");
+    assert_eq!(d("#declare B = (0 ? 1 : A); #debug str(B, 0, 0)"), "3");
+    assert_eq!(d("#declare B = A; #debug str(B + 1, 0, 0)"), "4");
+    assert_eq!(d("#declare B = select(A, 1, 2); #debug str(B, 0, 0)"), "2");
+    assert_eq!(d("#debug str(max(A, 7), 0, 0)"), "7");
+    // A vector identifier where a float is needed is still an error.
+    let e = error("#version 3.7; #declare V = <1, 2, 3>; #debug str(V, 0, 0)");
+    assert!(e.contains("Float expected"), "{e}");
+}
+
+#[test]
 fn vectors_promote() {
     assert_eq!(debug("#declare V = <1,2> + 1; #debug vstr(2, V, \",\", 0, 0)"), "2,3");
     assert_eq!(

@@ -4,7 +4,7 @@
 //! rules. Also right-hand sides of declarations and macro arguments.
 
 use super::directives::EPSILON;
-use super::stream::Tok;
+use super::stream::{OperandEnd, Tok};
 use super::{PResult, Parser};
 use crate::diagnostic::Diagnostic;
 use crate::keywords::Keyword;
@@ -116,6 +116,9 @@ pub(super) fn is_colour_keyword(k: Keyword) -> bool {
 impl Parser {
     /// A float in a value position (additive expression).
     pub(super) fn parse_float(&mut self) -> PResult<f64> {
+        if let Some((n, at)) = self.plain_operand(OperandEnd::Additive) {
+            return self.expect_float(n, at);
+        }
         let start = self.peek()?.span;
         let n = self.parse_additive()?;
         self.expect_float(n, start)
@@ -123,6 +126,9 @@ impl Parser {
 
     /// A float from a full expression (conditions, parenthesised contexts).
     pub(super) fn parse_float_full(&mut self) -> PResult<f64> {
+        if let Some((n, at)) = self.plain_operand(OperandEnd::Full) {
+            return self.expect_float(n, at);
+        }
         let start = self.peek()?.span;
         let n = self.parse_full()?;
         self.expect_float(n, start)
@@ -151,6 +157,9 @@ impl Parser {
 
     /// `? :`, the whole expression grammar.
     pub(super) fn parse_full(&mut self) -> PResult<Num> {
+        if let Some((n, _)) = self.plain_operand(OperandEnd::Full) {
+            return Ok(n);
+        }
         let start = self.peek()?.span;
         let c = self.parse_logical()?;
         if self.accept(Punct::Question)? {
@@ -216,6 +225,9 @@ impl Parser {
 
     /// `+` and `-`: the grammar of value positions.
     pub(super) fn parse_additive(&mut self) -> PResult<Num> {
+        if let Some((n, _)) = self.plain_operand(OperandEnd::Additive) {
+            return Ok(n);
+        }
         let mut a = self.parse_term()?;
         loop {
             let plus = match self.peek_punct()? {
@@ -253,9 +265,6 @@ impl Parser {
     }
 
     fn parse_factor(&mut self) -> PResult<Num> {
-        if let Some((n, _)) = self.primed.take() {
-            return self.parse_member(n);
-        }
         let t = self.next()?;
         self.nested(t.span, |p| p.parse_factor_from(t))
     }

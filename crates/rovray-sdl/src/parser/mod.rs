@@ -183,8 +183,6 @@ pub struct Parser {
     /// Tokens are being skipped after an unsupported feature: identifiers of
     /// unsupported values pass without a new report.
     skipping: bool,
-    /// A value already evaluated that the next primary expression starts with.
-    primed: Option<(crate::value::Num, rovray_scene::Span)>,
     /// Array elements resolved at token level: hidden identifiers bound to
     /// the element's value, with the element's place (for by-reference
     /// macro arguments). A small ring, reused.
@@ -259,7 +257,6 @@ impl Parser {
             brace_depth: 0,
             group_depth: 0,
             skipping: false,
-            primed: None,
             element_slots: Vec::new(),
             next_element_slot: 0,
             debug_output: String::new(),

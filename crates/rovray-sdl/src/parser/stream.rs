@@ -52,6 +52,16 @@ pub(super) enum CursorKind {
     Macro { name: String, call: Span },
 }
 
+/// The expression level a [`Parser::plain_operand`] is read at, which
+/// decides what may follow it.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(super) enum OperandEnd {
+    /// `+`/`-` and tighter: comparisons, `&`, `|` and `?` end it too.
+    Additive,
+    /// The whole grammar, `? :` included.
+    Full,
+}
+
 /// What must follow a list item [`Parser::plain_list_vectors`] takes.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(super) enum ItemEnd {
@@ -776,6 +786,61 @@ impl Parser {
                 index: c.pos as u32,
             }),
         }
+    }
+
+    /// A float literal or a numeric identifier that is a whole expression
+    /// (the next raw token, followed by punctuation that ends an
+    /// expression read at level `end`, or by a keyword), consumed, with
+    /// its value and span: what the expression levels would give there,
+    /// found without them.
+    pub(super) fn plain_operand(&mut self, end: OperandEnd) -> Option<(Num, Span)> {
+        if !self.pushback.is_empty() {
+            return None;
+        }
+        let c = self.cursors.last_mut()?;
+        if c.pos + 1 >= c.end {
+            return None;
+        }
+        let (t, after) = (c.tokens[c.pos], c.tokens[c.pos + 1].kind);
+        let ends = match after {
+            TokenKind::Keyword(_) => true,
+            TokenKind::Punct(p) => match p {
+                Punct::RParen | Punct::Comma | Punct::RBrace | Punct::RBracket | Punct::Colon | Punct::Semicolon => {
+                    true
+                }
+                // Where only `+` and `-` bind (and `*`, `/` and `.` below them).
+                Punct::Lt
+                | Punct::Le
+                | Punct::Eq
+                | Punct::Ne
+                | Punct::Ge
+                | Punct::Gt
+                | Punct::Amp
+                | Punct::Pipe
+                | Punct::Question => end == OperandEnd::Additive,
+                _ => false,
+            },
+            _ => false,
+        };
+        if !ends {
+            return None;
+        }
+        let tok = Tok {
+            kind: t.kind,
+            span: Span::new(c.file, t.start, t.end),
+            index: c.pos as u32,
+        };
+        let (value, ident) = match t.kind {
+            TokenKind::Number(x) => (Num::float(x), None),
+            TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
+                Some(Value::Num(n)) => (*n, Some((tok, false))),
+                _ => return None,
+            },
+            _ => return None,
+        };
+        c.pos += 1;
+        self.last_ident = ident;
+        Some((value, tok.span))
     }
 
     /// The kind of the next token: what `peek` shows, found without making

@@ -266,6 +266,16 @@ impl Parser {
 
     fn parse_factor(&mut self) -> PResult<Num> {
         let t = self.next()?;
+        // A number or a numeric identifier nests nothing: no depth to guard.
+        match t.kind {
+            TokenKind::Number(x) => return self.parse_member(Num::float(x)),
+            TokenKind::Ident(sym) => {
+                if let Some(&Value::Num(n)) = self.scopes.lookup(sym) {
+                    return self.parse_member(n);
+                }
+            }
+            _ => {}
+        }
         self.nested(t.span, |p| p.parse_factor_from(t))
     }
 

@@ -402,7 +402,8 @@ impl Parser {
     #[inline]
     pub(super) fn next(&mut self) -> PResult<Tok> {
         // Mostly the token is one given back as it was read, or one whose
-        // reading runs nothing (no directive, lookup or end of a cursor).
+        // reading runs nothing but the bracket counts (no directive,
+        // lookup or end of a cursor).
         match self.pushback.last() {
             Some(p) if p.processed => {
                 let tok = p.tok;
@@ -416,18 +417,17 @@ impl Parser {
                         let t = c.tokens[c.pos];
                         if !matches!(
                             t.kind,
-                            TokenKind::Eof
-                                | TokenKind::Ident(_)
-                                | TokenKind::Punct(
-                                    Punct::Hash
-                                        | Punct::LBrace
-                                        | Punct::RBrace
-                                        | Punct::LParen
-                                        | Punct::RParen
-                                        | Punct::LBracket
-                                        | Punct::RBracket
-                                )
+                            TokenKind::Eof | TokenKind::Ident(_) | TokenKind::Punct(Punct::Hash)
                         ) {
+                            if let TokenKind::Punct(p) = t.kind {
+                                match p {
+                                    Punct::LBrace => self.brace_depth += 1,
+                                    Punct::RBrace => self.brace_depth -= 1,
+                                    Punct::LParen | Punct::LBracket => self.group_depth += 1,
+                                    Punct::RParen | Punct::RBracket => self.group_depth -= 1,
+                                    _ => {}
+                                }
+                            }
                             c.pos += 1;
                             self.last_ident = None;
                             return Ok(Tok {
@@ -443,9 +443,9 @@ impl Parser {
         self.next_processed()
     }
 
-    /// [`Parser::next`] for tokens that may run something: brackets
-    /// (counted), directives, identifiers (arrays, macro calls,
-    /// unsupported values) and the ends of cursors.
+    /// [`Parser::next`] for tokens that may run something: directives,
+    /// identifiers (arrays, macro calls, unsupported values), the ends of
+    /// cursors, and what is given back unprocessed.
     #[inline(never)]
     fn next_processed(&mut self) -> PResult<Tok> {
         loop {

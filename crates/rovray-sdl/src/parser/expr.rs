@@ -385,7 +385,9 @@ impl Parser {
 
     /// `< a, b, … >` with 2 to 5 components (commas optional).
     fn parse_vector_literal(&mut self, open: Tok) -> PResult<Num> {
-        let mut comps = vec![self.component(open.span)?];
+        let mut comps = [0.0; 5];
+        comps[0] = self.component(open.span)?;
+        let mut len = 1;
         loop {
             let mut t = self.next()?;
             if t.is(Punct::Gt) {
@@ -404,16 +406,17 @@ impl Parser {
                     return self.expected("'>'", t);
                 }
             }
-            if comps.len() == 5 {
+            if len == 5 {
                 let t = self.next()?;
                 return self.expected("'>'", t);
             }
-            comps.push(self.component(open.span)?);
+            comps[len] = self.component(open.span)?;
+            len += 1;
         }
-        if comps.len() < 2 {
+        if len < 2 {
             return self.err(open.span, "A vector needs at least two components.");
         }
-        Ok(Num::vector(&comps))
+        Ok(Num::vector(&comps[..len]))
     }
 
     fn component(&mut self, at: Span) -> PResult<f64> {

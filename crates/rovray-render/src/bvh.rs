@@ -417,15 +417,14 @@ impl Nodes {
 /// The walk's form of a built tree: inner nodes only, each holding its
 /// children's boxes and references, numbered in the build's order.
 fn pack(nodes: &Nodes) -> ((NodeRef, Aabb), Vec<Inner>) {
+    use rayon::prelude::*;
     let starts = nodes.starts();
     let at = |i: usize| nodes.get(&starts, i);
+    // The inner nodes in order; each one's number is its place here.
+    let inner_nodes: Vec<usize> = nodes.iter().filter(|(_, n)| n.count == 0).map(|(i, _)| i).collect();
     let mut inner_index = vec![0u32; nodes.len];
-    let mut count = 0;
-    for (i, n) in nodes.iter() {
-        if n.count == 0 {
-            inner_index[i] = count;
-            count += 1;
-        }
+    for (k, &i) in inner_nodes.iter().enumerate() {
+        inner_index[i] = k as u32;
     }
     let refer = |i: usize| match at(i) {
         n if n.count == 0 => NodeRef {
@@ -437,11 +436,11 @@ fn pack(nodes: &Nodes) -> ((NodeRef, Aabb), Vec<Inner>) {
             count: n.count,
         },
     };
-    let inner = nodes
-        .iter()
-        .filter(|(_, n)| n.count == 0)
-        .map(|(i, n)| {
-            let second = i + n.first as usize;
+    let inner = inner_nodes
+        .par_iter()
+        .with_min_len(4096)
+        .map(|&i| {
+            let second = i + at(i).first as usize;
             let (a, b) = (at(i + 1), at(second));
             let mut boxes = ChildBoxes::default();
             for axis in 0..3 {

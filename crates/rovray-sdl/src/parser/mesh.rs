@@ -567,14 +567,18 @@ impl Parser {
         // Then the precomputation, on all threads, a chunk at a time so
         // that little is held beside the mesh. Face `i` gets normal slot
         // `nn + i`: the listed normals, then one per face.
-        let face = |data: &MeshData, i: usize| {
+        // The points and listed normals, read while the triangles and face
+        // normals are appended.
+        let vertices = std::mem::take(&mut data.vertices);
+        let listed_normals = data.normals.clone();
+        let face = |i: usize| {
             let f = faces[i];
             let (tex, count) = face_texture(i);
             let uv = uv_of(i, f);
-            let pts = f.map(|x| data.vertices[x as usize].as_dvec3());
+            let pts = f.map(|x| vertices[x as usize].as_dvec3());
             let (smooth, n) = match normals_of(i, f) {
                 Some(ni) => {
-                    let ns = ni.map(|x| data.normals[x as usize].as_dvec3());
+                    let ns = ni.map(|x| listed_normals[x as usize].as_dvec3());
                     let l1 = (ns[0] - ns[1]).length_squared();
                     let l2 = (ns[0] - ns[2]).length_squared();
                     (l1 > 1e-10 || l2 > 1e-10, ni)
@@ -609,21 +613,36 @@ impl Parser {
                 }
             }
         };
+        // One chunk is appended while the next is computed.
         const CHUNK: usize = 1 << 13;
-        let mut built = Vec::with_capacity(CHUNK.min(faces.len()));
-        data.normals.reserve(faces.len());
-        for start in (0..faces.len()).step_by(CHUNK) {
-            let range = start..(start + CHUNK).min(faces.len());
-            range
+        let compute = |start: usize, out: &mut Vec<_>| {
+            (start..(start + CHUNK).min(faces.len()))
                 .into_par_iter()
                 .with_min_len(1024)
-                .map(|i| face(&data, i))
-                .collect_into_vec(&mut built);
-            for (normal, tri, corners) in built.drain(..) {
-                data.normals.push(normal);
-                data.push_triangle(tri, corners);
-            }
+                .map(face)
+                .collect_into_vec(out)
+        };
+        let mut ready = Vec::with_capacity(CHUNK.min(faces.len()));
+        let mut next = Vec::with_capacity(CHUNK.min(faces.len()));
+        compute(0, &mut ready);
+        data.normals.reserve(faces.len());
+        for start in (CHUNK..faces.len() + CHUNK).step_by(CHUNK) {
+            rayon::join(
+                || {
+                    if start < faces.len() {
+                        compute(start, &mut next)
+                    }
+                },
+                || {
+                    for (normal, tri, corners) in ready.drain(..) {
+                        data.normals.push(normal);
+                        data.push_triangle(tri, corners);
+                    }
+                },
+            );
+            std::mem::swap(&mut ready, &mut next);
         }
+        data.vertices = vertices;
         let obj = Object::new(Shape::Mesh(Arc::new(data)), kw.span);
         self.finish_object(obj, kw, "mesh2")
     }

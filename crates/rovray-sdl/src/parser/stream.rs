@@ -879,20 +879,11 @@ impl Parser {
 
     /// Consumes the next token if it is the punctuation `p`.
     pub(super) fn accept(&mut self, p: Punct) -> PResult<bool> {
-        if self
-            .given_back()
-            .or_else(|| self.plain_ahead())
-            .is_some_and(|t| !t.is(p))
-        {
+        if self.peek_kind()? != TokenKind::Punct(p) {
             return Ok(false);
         }
-        let t = self.next()?;
-        if t.is(p) {
-            Ok(true)
-        } else {
-            self.unget(t);
-            Ok(false)
-        }
+        self.next()?;
+        Ok(true)
     }
 
     /// Consumes the next token if it is the keyword `k`.

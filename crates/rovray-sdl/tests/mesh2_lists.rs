@@ -72,3 +72,32 @@ fn a_face_count_short_of_the_faces_written_stops_the_list_where_povray_does() {
     };
     assert!(d.message.contains("'}'"), "{}", d.message);
 }
+
+#[test]
+fn faces_precomputed_in_chunks_keep_their_order_and_normals() {
+    // A strip of 20,001 faces: several chunks of the parallel
+    // precomputation, the last one short.
+    let faces = 20_001;
+    let mut src = format!("#version 3.7;\nmesh2 {{ vertex_vectors {{ {}", faces + 2);
+    for i in 0..faces + 2 {
+        src += &format!(", <{}, {}, {}>", i / 2, i % 2, (i * 7 % 5) as f64 * 0.1);
+    }
+    src += &format!(" }} face_indices {{ {faces}");
+    for i in 0..faces {
+        src += &format!(", <{}, {}, {}>", i, i + 1, i + 2);
+    }
+    src += " } }";
+    let m = mesh(&src);
+    assert_eq!(m.triangles.len(), faces);
+    assert_eq!(m.normals.len(), faces);
+    for (i, t) in m.triangles.iter().enumerate() {
+        let mut p = t.p;
+        p.sort();
+        assert_eq!(p, [i as u32, i as u32 + 1, i as u32 + 2], "face {i}");
+        assert_eq!(t.normal, i as u32, "face {i}");
+        // The face normal is the unit normal of this face's plane.
+        let v = p.map(|k| m.vertices[k as usize]);
+        let n = (v[2] - v[0]).cross(v[1] - v[0]).normalize();
+        assert!(m.normals[i].dot(n).abs() > 0.999, "face {i}");
+    }
+}

@@ -82,6 +82,19 @@ pub(super) struct Cursor {
     pub kind: CursorKind,
 }
 
+impl Cursor {
+    /// The token at the read position (which must be before `end`).
+    #[inline]
+    fn current(&self) -> Tok {
+        let t = self.tokens[self.pos];
+        Tok {
+            kind: t.kind,
+            span: Span::new(self.file, t.start, t.end),
+            index: self.pos as u32,
+        }
+    }
+}
+
 /// An open directive block.
 #[derive(Clone, Debug)]
 pub(super) enum CondKind {
@@ -248,14 +261,10 @@ impl Parser {
         // Mostly a token follows in the same cursor.
         if let Some(c) = self.cursors.last_mut() {
             if c.pos < c.end {
-                let t = c.tokens[c.pos];
-                if t.kind != TokenKind::Eof {
+                let tok = c.current();
+                if tok.kind != TokenKind::Eof {
                     c.pos += 1;
-                    return Ok(Tok {
-                        kind: t.kind,
-                        span: Span::new(c.file, t.start, t.end),
-                        index: c.pos as u32 - 1,
-                    });
+                    return Ok(tok);
                 }
             }
         }
@@ -273,13 +282,8 @@ impl Parser {
                 self.end_macro()?;
                 continue;
             }
-            let t = c.tokens[c.pos];
-            let tok = Tok {
-                kind: t.kind,
-                span: Span::new(c.file, t.start, t.end),
-                index: c.pos as u32,
-            };
-            if t.kind == TokenKind::Eof {
+            let tok = c.current();
+            if tok.kind == TokenKind::Eof {
                 match c.kind {
                     CursorKind::Main => return Ok(tok),
                     CursorKind::Include { .. } => {
@@ -428,13 +432,10 @@ impl Parser {
                                     _ => {}
                                 }
                             }
+                            let tok = c.current();
                             c.pos += 1;
                             self.last_ident = None;
-                            return Ok(Tok {
-                                kind: t.kind,
-                                span: Span::new(c.file, t.start, t.end),
-                                index: c.pos as u32 - 1,
-                            });
+                            return Ok(tok);
                         }
                     }
                 }
@@ -777,14 +778,10 @@ impl Parser {
         if c.pos >= c.end {
             return None;
         }
-        let t = c.tokens[c.pos];
-        match t.kind {
+        let tok = c.current();
+        match tok.kind {
             TokenKind::Punct(Punct::Hash) | TokenKind::Ident(_) | TokenKind::Eof => None,
-            kind => Some(Tok {
-                kind,
-                span: Span::new(c.file, t.start, t.end),
-                index: c.pos as u32,
-            }),
+            _ => Some(tok),
         }
     }
 
@@ -825,11 +822,7 @@ impl Parser {
         if !ends {
             return None;
         }
-        let tok = Tok {
-            kind: t.kind,
-            span: Span::new(c.file, t.start, t.end),
-            index: c.pos as u32,
-        };
+        let tok = c.current();
         let (value, ident) = match t.kind {
             TokenKind::Number(x) => (Num::float(x), None),
             TokenKind::Ident(sym) => match self.scopes.lookup(sym) {

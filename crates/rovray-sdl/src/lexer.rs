@@ -346,22 +346,15 @@ impl<'a> Lexer<'a, '_> {
             self.push(TokenKind::Number(x), start);
             return Ok(true);
         }
-        let Some((after, m)) = mantissa(self.rest) else {
+        let Some((after, m, x)) = general_number(self.rest) else {
             return Ok(false);
-        };
-        let (after, exp) = match exponent(after) {
-            Some((a, (sign, digits))) => (a, Some((sign, digits))),
-            None => (after, None),
         };
         if after.starts_with('.') && (m.contains('.') || after[1..].starts_with(|c: char| c.is_ascii_digit())) {
             let at = start + (self.rest.len() - after.len()) as u32;
             return Err(self.error(at, 1, "Unexpected additional '.' in floating-point number"));
         }
         self.rest = after;
-        self.push(
-            TokenKind::Number(number_value(m, exp, after.len(), self.text, start)),
-            start,
-        );
+        self.push(TokenKind::Number(x), start);
         Ok(true)
     }
 
@@ -382,15 +375,8 @@ impl<'a> Lexer<'a, '_> {
             if rest.starts_with(['-', '+']) {
                 rest = skip_space(&rest[1..]);
             }
-            let Some((after, x)) = plain_number(rest).or_else(|| {
-                let (after, m) = mantissa(rest)?;
-                let (after, exp) = match exponent(after) {
-                    Some((a, (sign, digits))) => (a, Some((sign, digits))),
-                    None => (after, None),
-                };
-                let at = (self.text.len() - rest.len()) as u32;
-                Some((after, number_value(m, exp, after.len(), self.text, at)))
-            }) else {
+            let Some((after, x)) = plain_number(rest).or_else(|| general_number(rest).map(|(after, _, x)| (after, x)))
+            else {
                 return false;
             };
             if after.starts_with(|c: char| c == '.' || c.is_ascii_alphanumeric() || c == '_') || n == 5 {
@@ -480,20 +466,17 @@ fn ends_operand(kind: TokenKind) -> bool {
     )
 }
 
-/// The value of a number literal with mantissa `m` and exponent `exp`
-/// (sign and digits; `e` without digits counts as no exponent) that starts
-/// at byte `start` of `text` and is followed by `rest_len` bytes.
-fn number_value(m: &str, exp: Option<(&str, &str)>, rest_len: usize, text: &str, start: u32) -> f64 {
-    let literal = match exp {
-        Some((_, digits)) if !digits.is_empty() => &text[start as usize..text.len() - rest_len],
-        _ => m,
+/// A number literal at the start of `rest` read the general way: the text after it, its mantissa, and its value, which
+/// `str::parse` gives for the literal (`e` without digits counts as no
+/// exponent).
+fn general_number(rest: &str) -> Option<(&str, &str, f64)> {
+    let (after, m) = mantissa(rest)?;
+    let (after, literal) = match exponent(after) {
+        Some((a, (_, digits))) if !digits.is_empty() => (a, &rest[..rest.len() - a.len()]),
+        Some((a, _)) => (a, m),
+        None => (after, m),
     };
-    if literal.len() == m.len() {
-        if let Some(x) = exact_decimal(m) {
-            return x;
-        }
-    }
-    literal.parse().unwrap_or(0.0)
+    Some((after, m, literal.parse().unwrap_or(0.0)))
 }
 
 /// The powers of ten an f64 holds exactly.
@@ -501,12 +484,6 @@ const EXACT_POWERS_OF_TEN: [f64; 23] = [
     1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
     1e21, 1e22,
 ];
-
-/// A mantissa's value straight from its digits, when that is exact (see
-/// [`plain_number`]). None otherwise.
-fn exact_decimal(m: &str) -> Option<f64> {
-    plain_number(m).filter(|(rest, _)| rest.is_empty()).map(|(_, x)| x)
-}
 
 /// A number literal that is a plain mantissa of at most 19 characters (no
 /// exponent or second dot after it) whose value is exact, read in one

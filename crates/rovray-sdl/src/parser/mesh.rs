@@ -565,10 +565,10 @@ impl Parser {
             }
         }
         // Then the precomputation, on all threads, a chunk at a time so
-        // that little is held beside the mesh. Face `i` gets normal slot
-        // `nn + i`: the listed normals, then one per face.
-        // The points and listed normals, read while the triangles and face
-        // normals are appended.
+        // that little is held beside the mesh, one chunk appended while the
+        // next is computed (from the points and listed normals, set aside
+        // meanwhile). Face `i` gets normal slot `nn + i`: the listed
+        // normals, then one per face.
         let vertices = std::mem::take(&mut data.vertices);
         let listed_normals = data.normals.clone();
         let face = |i: usize| {
@@ -613,7 +613,6 @@ impl Parser {
                 }
             }
         };
-        // One chunk is appended while the next is computed.
         const CHUNK: usize = 1 << 13;
         let compute = |start: usize, out: &mut Vec<_>| {
             (start..(start + CHUNK).min(faces.len()))

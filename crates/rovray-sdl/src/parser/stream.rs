@@ -881,20 +881,10 @@ impl Parser {
 
     /// Consumes the next token if it is the keyword `k`.
     pub(super) fn accept_kw(&mut self, k: Keyword) -> PResult<Option<Tok>> {
-        if self
-            .given_back()
-            .or_else(|| self.plain_ahead())
-            .is_some_and(|t| !t.is_kw(k))
-        {
+        if self.peek_kind()? != TokenKind::Keyword(k) {
             return Ok(None);
         }
-        let t = self.next()?;
-        if t.is_kw(k) {
-            Ok(Some(t))
-        } else {
-            self.unget(t);
-            Ok(None)
-        }
+        self.next().map(Some)
     }
 
     /// Consumes an optional comma.

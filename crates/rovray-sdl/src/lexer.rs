@@ -466,9 +466,9 @@ fn ends_operand(kind: TokenKind) -> bool {
     )
 }
 
-/// A number literal at the start of `rest` read the general way: the text after it, its mantissa, and its value, which
-/// `str::parse` gives for the literal (`e` without digits counts as no
-/// exponent).
+/// A number literal at the start of `rest` read the general way: the
+/// text after it, its mantissa, and the value `str::parse` gives for the
+/// literal (`e` without digits counts as no exponent).
 fn general_number(rest: &str) -> Option<(&str, &str, f64)> {
     let (after, m) = mantissa(rest)?;
     let (after, literal) = match exponent(after) {

@@ -159,13 +159,15 @@ pub struct TriangleFrame {
     pub swap: bool,
     /// Smooth-normal axis.
     pub v_axis: u8,
-    /// Smooth-normal direction.
+    /// Smooth-normal direction (zero unless asked for: only smooth
+    /// triangles use it).
     pub perp: DVec3,
 }
 
 /// POV-Ray's per-triangle precomputation of meshes; None when the
-/// triangle is degenerate (zero area).
-pub fn mesh_triangle_frame(p1: DVec3, p2: DVec3, p3: DVec3) -> Option<TriangleFrame> {
+/// triangle is degenerate (zero area). The smooth-normal direction is
+/// computed only for a `smooth` triangle.
+pub fn mesh_triangle_frame(p1: DVec3, p2: DVec3, p3: DVec3, smooth: bool) -> Option<TriangleFrame> {
     let n = (p3 - p1).cross(p2 - p1);
     let len = n.length();
     if len == 0.0 {
@@ -177,7 +179,11 @@ pub fn mesh_triangle_frame(p1: DVec3, p2: DVec3, p3: DVec3) -> Option<TriangleFr
     let (u, v) = projection_axes(axis);
     let swap = (p2[u] - p3[u]) * (p2[v] - p1[v]) < (p2[v] - p3[v]) * (p2[u] - p1[u]);
     let (p1, p2) = if swap { (p2, p1) } else { (p1, p2) };
-    let (v_axis, perp) = smooth_frame(p1, p2, p3);
+    let (v_axis, perp) = if smooth {
+        smooth_frame(p1, p2, p3)
+    } else {
+        (dominant_axis(p3 - p2), DVec3::ZERO)
+    };
     Some(TriangleFrame {
         normal,
         distance,

@@ -623,7 +623,7 @@ fn lex_in_pieces(text: &str, interner: &mut Interner, pieces: usize) -> Option<L
             .map(|i| interner.intern(piece.symbols.name(Sym(i as u32))))
             .collect();
         let (strings, vectors) = (out.strings.len() as u32, out.vectors.len() as u32);
-        out.tokens.extend(piece.lexed.tokens.iter().map(|t| Token {
+        out.tokens.par_extend(piece.lexed.tokens.par_iter().map(|t| Token {
             kind: match t.kind {
                 TokenKind::Ident(s) => TokenKind::Ident(symbols[s.0 as usize]),
                 TokenKind::Str(i) => TokenKind::Str(i + strings),
@@ -633,7 +633,7 @@ fn lex_in_pieces(text: &str, interner: &mut Interner, pieces: usize) -> Option<L
             ..*t
         }));
         out.strings.extend(piece.lexed.strings);
-        out.vectors.extend_from_slice(&piece.lexed.vectors);
+        out.vectors.par_extend(piece.lexed.vectors.par_iter().copied());
         next = piece.next;
     }
     out.tokens.push(Token {

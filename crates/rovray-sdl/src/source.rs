@@ -3,6 +3,7 @@
 
 use crate::lexer::{Lexed, Token};
 use rovray_scene::{FileId, Span};
+use std::cell::OnceCell;
 use std::path::PathBuf;
 use std::rc::Rc;
 
@@ -20,14 +21,14 @@ pub struct SourceFile {
     pub strings: Rc<Vec<String>>,
     /// Components of the vector literals, indexed by `TokenKind::Vector`.
     vectors: Vec<f64>,
-    line_starts: Vec<u32>,
+    /// Where each line starts, found when a span is first shown (most
+    /// scenes never need it, and a big mesh has millions of lines).
+    line_starts: OnceCell<Vec<u32>>,
 }
 
 impl SourceFile {
     /// A file from its text and what lexing it gave.
     pub fn new(name: String, path: PathBuf, text: String, lexed: Lexed) -> Self {
-        let mut line_starts = vec![0u32];
-        line_starts.extend(memchr::memchr_iter(b'\n', text.as_bytes()).map(|i| i as u32 + 1));
         SourceFile {
             name,
             path,
@@ -35,8 +36,16 @@ impl SourceFile {
             tokens: Rc::new(lexed.tokens),
             strings: Rc::new(lexed.strings),
             vectors: lexed.vectors,
-            line_starts,
+            line_starts: OnceCell::new(),
         }
+    }
+
+    fn line_starts(&self) -> &[u32] {
+        self.line_starts.get_or_init(|| {
+            let mut starts = vec![0u32];
+            starts.extend(memchr::memchr_iter(b'\n', self.text.as_bytes()).map(|i| i as u32 + 1));
+            starts
+        })
     }
 
     /// The components of vector literal token `Vector { at, n }`.
@@ -46,18 +55,20 @@ impl SourceFile {
 
     /// Byte range of a 0-based line, including its line break.
     pub fn line_range(&self, line: usize) -> Option<std::ops::Range<usize>> {
-        let start = *self.line_starts.get(line)? as usize;
-        let end = self.line_starts.get(line + 1).map_or(self.text.len(), |&e| e as usize);
+        let starts = self.line_starts();
+        let start = *starts.get(line)? as usize;
+        let end = starts.get(line + 1).map_or(self.text.len(), |&e| e as usize);
         Some(start..end)
     }
 
     /// 1-based line and column (in bytes) of a byte offset.
     pub fn line_col(&self, offset: u32) -> (usize, usize) {
-        let line = match self.line_starts.binary_search(&offset) {
+        let starts = self.line_starts();
+        let line = match starts.binary_search(&offset) {
             Ok(i) => i,
             Err(i) => i - 1,
         };
-        (line + 1, (offset - self.line_starts[line]) as usize + 1)
+        (line + 1, (offset - starts[line]) as usize + 1)
     }
 }
 
@@ -99,5 +110,54 @@ impl SourceMap {
         let f = self.get(span.file);
         let (l, c) = f.line_col(span.start);
         format!("{}:{}:{}", f.name, l, c)
+    }
+}
+
+/// Files at least this big are read on all threads at once.
+const PARALLEL_READ_BYTES: usize = 4 << 20;
+
+/// Reads a whole source file. A big one (a mesh of millions of lines) is
+/// read in one piece per thread, so that filling its fresh memory is
+/// shared out; a file that grew since its size was taken is read again
+/// the plain way.
+pub fn read_source(path: &std::path::Path) -> std::io::Result<Vec<u8>> {
+    #[cfg(unix)]
+    {
+        use rayon::prelude::*;
+        use std::os::unix::fs::FileExt;
+        let file = std::fs::File::open(path)?;
+        let len = file.metadata()?.len() as usize;
+        let threads = rayon::current_num_threads();
+        if len >= PARALLEL_READ_BYTES && threads > 1 {
+            let mut bytes = vec![0u8; len];
+            let piece = len.div_ceil(threads);
+            bytes
+                .par_chunks_mut(piece)
+                .enumerate()
+                .try_for_each(|(k, chunk)| file.read_exact_at(chunk, (k * piece) as u64))?;
+            if file.read_at(&mut [0u8], len as u64)? == 0 {
+                return Ok(bytes);
+            }
+        }
+    }
+    std::fs::read(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_big_file_read_in_pieces_is_the_file() {
+        let dir = std::env::temp_dir().join(format!("rovray-read-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for len in [0, 10, PARALLEL_READ_BYTES + 12_345] {
+            let path = dir.join(format!("f{len}.pov"));
+            let bytes: Vec<u8> = (0..len).map(|i| (i * 7 + i / 4099) as u8).collect();
+            std::fs::write(&path, &bytes).unwrap();
+            assert!(read_source(&path).unwrap() == bytes, "{len} bytes");
+        }
+        assert!(read_source(&dir.join("missing.pov")).is_err());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -73,31 +73,58 @@ fn a_face_count_short_of_the_faces_written_stops_the_list_where_povray_does() {
     assert!(d.message.contains("'}'"), "{}", d.message);
 }
 
-#[test]
-fn faces_precomputed_in_chunks_keep_their_order_and_normals() {
-    // A strip of 20,001 faces: several chunks of the parallel
-    // precomputation, the last one short.
-    let faces = 20_001;
+/// A strip of `faces` faces over `faces + 2` vertices, with one uv per
+/// vertex when `uvs` (so that every face has uv indices of its own).
+fn strip(faces: usize, uvs: bool) -> String {
     let mut src = format!("#version 3.7;\nmesh2 {{ vertex_vectors {{ {}", faces + 2);
     for i in 0..faces + 2 {
         src += &format!(", <{}, {}, {}>", i / 2, i % 2, (i * 7 % 5) as f64 * 0.1);
     }
-    src += &format!(" }} face_indices {{ {faces}");
+    src += " }";
+    if uvs {
+        src += &format!(" uv_vectors {{ {}", faces + 2);
+        for i in 0..faces + 2 {
+            src += &format!(", <{}, 0.5>", i % 3);
+        }
+        src += " }";
+    }
+    src += &format!(" face_indices {{ {faces}");
     for i in 0..faces {
         src += &format!(", <{}, {}, {}>", i, i + 1, i + 2);
     }
-    src += " } }";
-    let m = mesh(&src);
-    assert_eq!(m.triangles.len(), faces);
-    assert_eq!(m.normals.len(), faces);
-    for (i, t) in m.triangles.iter().enumerate() {
-        let mut p = t.p;
-        p.sort();
-        assert_eq!(p, [i as u32, i as u32 + 1, i as u32 + 2], "face {i}");
-        assert_eq!(t.normal, i as u32, "face {i}");
-        // The face normal is the unit normal of this face's plane.
-        let v = p.map(|k| m.vertices[k as usize]);
-        let n = (v[2] - v[0]).cross(v[1] - v[0]).normalize();
-        assert!(m.normals[i].dot(n).abs() > 0.999, "face {i}");
+    src + " } }"
+}
+
+#[test]
+fn faces_precomputed_in_chunks_keep_their_order_and_normals() {
+    // 20,001 faces: without uvs the faces are precomputed in one go, with
+    // them in several chunks, the last one short; both give the same.
+    let faces = 20_001;
+    let plain = mesh(&strip(faces, false));
+    let with_uvs = mesh(&strip(faces, true));
+    for m in [&plain, &with_uvs] {
+        assert_eq!(m.triangles.len(), faces);
+        assert_eq!(m.normals.len(), faces);
+        for (i, t) in m.triangles.iter().enumerate() {
+            let mut p = t.p;
+            p.sort();
+            assert_eq!(p, [i as u32, i as u32 + 1, i as u32 + 2], "face {i}");
+            assert_eq!(t.normal, i as u32, "face {i}");
+            // The face normal is the unit normal of this face's plane.
+            let v = p.map(|k| m.vertices[k as usize]);
+            let n = (v[2] - v[0]).cross(v[1] - v[0]).normalize();
+            assert!(m.normals[i].dot(n).abs() > 0.999, "face {i}");
+        }
+    }
+    assert_eq!(plain.triangles, with_uvs.triangles);
+    assert_eq!(plain.normals, with_uvs.normals);
+    // Per-corner lists only where some face needs them: the uv indices
+    // follow the (possibly swapped) vertex indices; flat faces keep no
+    // smooth-normal data.
+    assert!(plain.uv_indices.is_empty() && plain.smooth_corners.is_empty());
+    assert_eq!(with_uvs.uv_indices.len(), faces);
+    assert!(with_uvs.smooth_corners.is_empty());
+    for (t, uv) in with_uvs.triangles.iter().zip(&with_uvs.uv_indices) {
+        assert_eq!(t.p, *uv);
     }
 }

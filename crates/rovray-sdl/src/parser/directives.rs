@@ -701,7 +701,7 @@ impl Parser {
         let file = match self.file_cache.get(&path) {
             Some(&f) => f,
             None => {
-                let bytes = std::fs::read(&path).map_err(|e| {
+                let bytes = crate::source::read_source(&path).map_err(|e| {
                     self.diag(Diagnostic::error(
                         name_tok.span,
                         format!("Cannot open include file {name}: {e}"),

@@ -297,7 +297,7 @@ impl Parser {
                     let uvs = self.mesh_uvs()?;
                     let (tex, three) = self.mesh_triangle_textures(&mut lists)?;
                     self.expect(Punct::RBrace)?;
-                    let Some(frame) = mesh_triangle_frame(pts[0], pts[1], pts[2]) else {
+                    let Some(frame) = mesh_triangle_frame(pts[0], pts[1], pts[2], false) else {
                         continue;
                     };
                     let p = pts.map(|v| lists.vertex(v));
@@ -321,15 +321,15 @@ impl Parser {
                     let uvs = self.mesh_uvs()?;
                     let (tex, three) = self.mesh_triangle_textures(&mut lists)?;
                     self.expect(Punct::RBrace)?;
-                    let Some(frame) = mesh_triangle_frame(pts[0], pts[1], pts[2]) else {
-                        continue;
-                    };
                     let ns = ns.map(|n| n * (1.0 / n.length()));
-                    let p = pts.map(|v| lists.vertex(v));
-                    let uv = uvs.map(|v| lists.uv(v));
                     let l1 = (ns[0] - ns[1]).length_squared();
                     let l2 = (ns[0] - ns[2]).length_squared();
                     let smooth = l1 > 1e-10 || l2 > 1e-10;
+                    let Some(frame) = mesh_triangle_frame(pts[0], pts[1], pts[2], smooth) else {
+                        continue;
+                    };
+                    let p = pts.map(|v| lists.vertex(v));
+                    let uv = uvs.map(|v| lists.uv(v));
                     let n = if smooth { ns.map(|v| lists.normal(v)) } else { [0; 3] };
                     let normal = lists.normal(frame.normal);
                     let (tri, corners) = make_triangle(p, n, uv, normal, tex, three, smooth, &frame);
@@ -587,7 +587,7 @@ impl Parser {
             };
             let normal_slot = nn + i as u32;
             let three = count == 3;
-            match mesh_triangle_frame(pts[0], pts[1], pts[2]) {
+            match mesh_triangle_frame(pts[0], pts[1], pts[2], smooth) {
                 Some(frame) => {
                     let (tri, corners) = make_triangle(f, n, uv, normal_slot, tex, three, smooth, &frame);
                     (frame.normal.as_vec3(), tri, corners)
@@ -613,33 +613,52 @@ impl Parser {
                 }
             }
         };
-        const CHUNK: usize = 1 << 13;
-        let compute = |start: usize, out: &mut Vec<_>| {
-            (start..(start + CHUNK).min(faces.len()))
+        // A mesh without uv, normal or texture indices of its own has only
+        // default per-corner data (and no listed normals): its faces are
+        // precomputed in one go, straight into the lists the mesh keeps.
+        let plain_faces = uv_indices.is_none()
+            && !uv_from_faces
+            && normal_indices.is_none()
+            && !normals_from_faces
+            && face_textures.is_empty();
+        if plain_faces {
+            (0..faces.len())
                 .into_par_iter()
                 .with_min_len(1024)
-                .map(face)
-                .collect_into_vec(out)
-        };
-        let mut ready = Vec::with_capacity(CHUNK.min(faces.len()));
-        let mut next = Vec::with_capacity(CHUNK.min(faces.len()));
-        compute(0, &mut ready);
-        data.normals.reserve(faces.len());
-        for start in (CHUNK..faces.len() + CHUNK).step_by(CHUNK) {
-            rayon::join(
-                || {
-                    if start < faces.len() {
-                        compute(start, &mut next)
-                    }
-                },
-                || {
-                    for (normal, tri, corners) in ready.drain(..) {
-                        data.normals.push(normal);
-                        data.push_triangle(tri, corners);
-                    }
-                },
-            );
-            std::mem::swap(&mut ready, &mut next);
+                .map(|i| {
+                    let (normal, tri, _) = face(i);
+                    (normal, tri)
+                })
+                .unzip_into_vecs(&mut data.normals, &mut data.triangles);
+        } else {
+            const CHUNK: usize = 1 << 13;
+            let compute = |start: usize, out: &mut Vec<_>| {
+                (start..(start + CHUNK).min(faces.len()))
+                    .into_par_iter()
+                    .with_min_len(1024)
+                    .map(face)
+                    .collect_into_vec(out)
+            };
+            let mut ready = Vec::with_capacity(CHUNK.min(faces.len()));
+            let mut next = Vec::with_capacity(CHUNK.min(faces.len()));
+            compute(0, &mut ready);
+            data.normals.reserve(faces.len());
+            for start in (CHUNK..faces.len() + CHUNK).step_by(CHUNK) {
+                rayon::join(
+                    || {
+                        if start < faces.len() {
+                            compute(start, &mut next)
+                        }
+                    },
+                    || {
+                        for (normal, tri, corners) in ready.drain(..) {
+                            data.normals.push(normal);
+                            data.push_triangle(tri, corners);
+                        }
+                    },
+                );
+                std::mem::swap(&mut ready, &mut next);
+            }
         }
         data.vertices = vertices;
         let obj = Object::new(Shape::Mesh(Arc::new(data)), kw.span);

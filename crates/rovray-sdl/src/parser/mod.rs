@@ -289,7 +289,7 @@ impl Parser {
     }
 
     fn run(&mut self, path: PathBuf, name: String) -> PResult<Scene> {
-        let text = std::fs::read(&path).map_err(|e| {
+        let text = crate::source::read_source(&path).map_err(|e| {
             Box::new(Diagnostic::error(
                 rovray_scene::Span::default(),
                 format!("cannot read {}: {e}", path.display()),

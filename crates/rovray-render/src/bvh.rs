@@ -528,6 +528,61 @@ struct Bin {
     extent: Extent,
 }
 
+/// A bin while items are added: each bound in four lanes (the fourth
+/// unused), so that an item's update is one full-width min or max per
+/// bound and the next item's update of the same bin need not wait on a
+/// partial store. The lanes take `DVec3::min` and `max`'s choices.
+#[derive(Clone, Copy)]
+struct WideBin {
+    count: usize,
+    lo: [f64; 4],
+    hi: [f64; 4],
+    centre_lo: [f64; 4],
+    centre_hi: [f64; 4],
+}
+
+impl WideBin {
+    const EMPTY: WideBin = WideBin {
+        count: 0,
+        lo: [f64::INFINITY; 4],
+        hi: [f64::NEG_INFINITY; 4],
+        centre_lo: [f64::INFINITY; 4],
+        centre_hi: [f64::NEG_INFINITY; 4],
+    };
+
+    #[inline(always)]
+    fn add(&mut self, bounds: Aabb, centre: DVec3) {
+        let wide = |v: DVec3| [v.x, v.y, v.z, 0.0];
+        let (lo, hi, c) = (wide(bounds.0), wide(bounds.1), wide(centre));
+        self.count += 1;
+        for k in 0..4 {
+            self.lo[k] = if self.lo[k] < lo[k] { self.lo[k] } else { lo[k] };
+            self.hi[k] = if self.hi[k] > hi[k] { self.hi[k] } else { hi[k] };
+            self.centre_lo[k] = if self.centre_lo[k] < c[k] {
+                self.centre_lo[k]
+            } else {
+                c[k]
+            };
+            self.centre_hi[k] = if self.centre_hi[k] > c[k] {
+                self.centre_hi[k]
+            } else {
+                c[k]
+            };
+        }
+    }
+
+    fn bin(self) -> Bin {
+        let narrow = |v: [f64; 4]| DVec3::new(v[0], v[1], v[2]);
+        Bin {
+            count: self.count,
+            extent: Extent {
+                bounds: (narrow(self.lo), narrow(self.hi)),
+                centres: (narrow(self.centre_lo), narrow(self.centre_hi)),
+            },
+        }
+    }
+}
+
 /// Partitions `order` by the best binned SAH split; returns the size of
 /// the first part and both parts' extents, or None when keeping a leaf is
 /// cheaper. The parts' extents are unions of their bins', which equal the
@@ -560,21 +615,27 @@ fn split(boxes: &[Aabb], order: &mut [u32], extent: Extent, scratch: &mut Scratc
         bounds: EMPTY,
         centres: EMPTY,
     };
-    let mut bins = [Bin { count: 0, extent: none }; BINS];
+    let mut wide_bins = [WideBin::EMPTY; BINS];
     // Each item's bin, for the partition below.
     let bin_at = &mut scratch.bin_at;
     bin_at.clear();
     bin_at.resize(n, 0);
+    // Neighbouring items mostly share a bin: the bin being filled is kept
+    // aside (in registers) until an item of another bin comes.
+    let (mut filling, mut bin) = (0, wide_bins[0]);
     for (slot, &i) in bin_at.iter_mut().zip(order.iter()) {
         let bounds = boxes[i as usize];
         let centre = centroid(bounds);
         let b = bin_of(centre);
         *slot = b as u8;
-        let bin = &mut bins[b];
-        bin.count += 1;
-        bin.extent.bounds = union(bin.extent.bounds, bounds);
-        bin.extent.centres = union(bin.extent.centres, (centre, centre));
+        if b != filling {
+            wide_bins[filling] = bin;
+            (filling, bin) = (b, wide_bins[b]);
+        }
+        bin.add(bounds, centre);
     }
+    wide_bins[filling] = bin;
+    let bins = wide_bins.map(WideBin::bin);
     // Cost of splitting after bin k: sweep from the left and the right.
     let mut left_area = [0.0; BINS];
     let mut left_count = [0usize; BINS];

@@ -178,13 +178,15 @@ pub fn render(args: &[String]) -> ExitCode {
     }
     if o.verbose {
         let rays = rendered.stats.total();
-        let secs = render_time.as_secs_f64().max(1e-9);
+        let setup = rendered.setup.as_secs_f64();
+        // Rays per second of tracing: the render phase less its set-up.
+        let tracing = (render_time.as_secs_f64() - setup).max(1e-9);
         eprintln!(
-            "rovray: parse {:.3} s, render {:.3} s, {} rays ({:.2} M rays/s), {}x{}",
+            "rovray: parse {:.3} s, render {:.3} s (set-up {setup:.3} s), {} rays ({:.2} M rays/s traced), {}x{}",
             parse_time.as_secs_f64(),
-            secs,
+            render_time.as_secs_f64(),
             rays,
-            rays as f64 / secs / 1e6,
+            rays as f64 / tracing / 1e6,
             o.width,
             o.height
         );

@@ -87,6 +87,10 @@ pub struct Rendered {
     pub image: Image,
     /// Rays traced.
     pub stats: RayStats,
+    /// Time spent setting the scene up for tracing (bounding trees,
+    /// mesh trees, textures), before the first ray: what the render
+    /// phase's rays per second leave out.
+    pub setup: std::time::Duration,
 }
 
 impl From<TraceColour> for Pixel {
@@ -133,7 +137,9 @@ pub fn render_resumable(
     control: &RenderControl,
 ) -> Result<Rendered, Interrupted> {
     normal::start_render();
+    let setup_started = std::time::Instant::now();
     let prepared = PreparedScene::new(scene);
+    let setup = setup_started.elapsed();
     let (w, h) = (opts.width, opts.height);
     let bx = w.div_ceil(BLOCK);
     let by = h.div_ceil(BLOCK);
@@ -267,7 +273,7 @@ pub fn render_resumable(
             image.pixels[(y * w + x) as usize] = *p;
         }
     }
-    Ok(Rendered { image, stats })
+    Ok(Rendered { image, stats, setup })
 }
 
 /// Pixels in block `(i, j)` of a `w × h` image.

@@ -161,7 +161,7 @@ fn measure(cmd: &mut Command) -> (Cost, String) {
 /// Rays per second from rovray's statistics line.
 fn rays_per_second(stderr: &str) -> Option<f64> {
     let line = stderr.lines().find(|l| l.contains("rays/s"))?;
-    let before = line.split(" M rays/s").next()?;
+    let before = line.split(" M rays/s traced").next()?;
     let n: f64 = before.rsplit('(').next()?.trim().parse().ok()?;
     Some(n * 1e6)
 }

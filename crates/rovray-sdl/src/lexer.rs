@@ -88,8 +88,12 @@ impl Punct {
 /// What a token is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TokenKind {
-    /// A number literal.
-    Number(f64),
+    /// A number literal: its value is `Lexed::vectors[at]` (kept beside
+    /// the tokens so that a token takes 16 bytes, not 24).
+    Number {
+        /// Index of the value.
+        at: u32,
+    },
     /// A vector literal of two to five plain (optionally signed) numbers,
     /// `<1, -2.5, 3>`, read in one piece so that big meshes lex and parse
     /// quickly: `n` components from `Lexed::vectors[at]`.
@@ -140,7 +144,8 @@ pub struct Lexed {
     pub tokens: Vec<Token>,
     /// String literal contents, raw.
     pub strings: Vec<String>,
-    /// Components of the vector literals, one after another.
+    /// Components of the vector literals and values of the number
+    /// literals, one after another.
     pub vectors: Vec<f64>,
 }
 
@@ -148,6 +153,11 @@ impl Lexed {
     /// The components of vector literal token `Vector { at, n }`.
     pub fn vector(&self, at: u32, n: u8) -> &[f64] {
         &self.vectors[at as usize..at as usize + n as usize]
+    }
+
+    /// The value of number token `Number { at }`.
+    pub fn number(&self, at: u32) -> f64 {
+        self.vectors[at as usize]
     }
 }
 
@@ -311,6 +321,12 @@ impl<'a> Lexer<'a, '_> {
         self.out.tokens.push(Token { kind, start, end });
     }
 
+    fn push_number(&mut self, x: f64, start: u32) {
+        let at = self.out.vectors.len() as u32;
+        self.out.vectors.push(x);
+        self.push(TokenKind::Number { at }, start);
+    }
+
     fn string(&mut self, start: u32) -> Result<(), LexError> {
         let body = &self.rest[1..];
         let bytes = body.as_bytes();
@@ -343,7 +359,7 @@ impl<'a> Lexer<'a, '_> {
     fn number(&mut self, start: u32) -> Result<bool, LexError> {
         if let Some((after, x)) = plain_number(self.rest) {
             self.rest = after;
-            self.push(TokenKind::Number(x), start);
+            self.push_number(x, start);
             return Ok(true);
         }
         let Some((after, m, x)) = general_number(self.rest) else {
@@ -354,7 +370,7 @@ impl<'a> Lexer<'a, '_> {
             return Err(self.error(at, 1, "Unexpected additional '.' in floating-point number"));
         }
         self.rest = after;
-        self.push(TokenKind::Number(x), start);
+        self.push_number(x, start);
         Ok(true)
     }
 
@@ -459,7 +475,7 @@ impl<'a> Lexer<'a, '_> {
 fn ends_operand(kind: TokenKind) -> bool {
     matches!(
         kind,
-        TokenKind::Number(_)
+        TokenKind::Number { .. }
             | TokenKind::Str(_)
             | TokenKind::Ident(_)
             | TokenKind::Punct(Punct::RParen | Punct::RBracket)
@@ -628,6 +644,7 @@ fn lex_in_pieces(text: &str, interner: &mut Interner, pieces: usize) -> Option<L
                 TokenKind::Ident(s) => TokenKind::Ident(symbols[s.0 as usize]),
                 TokenKind::Str(i) => TokenKind::Str(i + strings),
                 TokenKind::Vector { at, n } => TokenKind::Vector { at: at + vectors, n },
+                TokenKind::Number { at } => TokenKind::Number { at: at + vectors },
                 k => k,
             },
             ..*t
@@ -653,6 +670,20 @@ mod tests {
     fn kinds(src: &str) -> Vec<TokenKind> {
         let mut i = Interner::default();
         lex(src, &mut i).unwrap().tokens.into_iter().map(|t| t.kind).collect()
+    }
+
+    /// The values of the number tokens a source lexes into, None for
+    /// other tokens (`Eof` included).
+    fn numbers(src: &str) -> Vec<Option<f64>> {
+        let mut i = Interner::default();
+        let l = lex(src, &mut i).unwrap();
+        l.tokens
+            .iter()
+            .map(|t| match t.kind {
+                TokenKind::Number { at } => Some(l.number(at)),
+                _ => None,
+            })
+            .collect()
     }
 
     /// The vectors a source lexes into, or None where a token is not one.
@@ -786,19 +817,13 @@ mod tests {
 
     #[test]
     fn numbers_follow_povray_rules() {
-        use TokenKind::*;
         assert_eq!(
-            kinds("1. .5 007 2.e3 1E-3 1e 1e+"),
-            vec![
-                Number(1.0),
-                Number(0.5),
-                Number(7.0),
-                Number(2000.0),
-                Number(0.001),
-                Number(1.0),
-                Number(1.0),
-                Eof
-            ]
+            numbers("1. .5 007 2.e3 1E-3 1e 1e+"),
+            [1.0, 0.5, 7.0, 2000.0, 0.001, 1.0, 1.0]
+                .map(Some)
+                .into_iter()
+                .chain([None])
+                .collect::<Vec<_>>()
         );
         let mut i = Interner::default();
         let err = lex("1.5.2", &mut i).err().unwrap();
@@ -840,7 +865,7 @@ mod tests {
         }
         for t in &texts {
             let want: f64 = t.parse().unwrap();
-            assert_eq!(kinds(t)[0], TokenKind::Number(want), "{t}");
+            assert_eq!(numbers(t)[0], Some(want), "{t}");
             assert_eq!(vectors(&format!("<{t}, -{t}>"))[0], Some(vec![want, -want]), "{t}");
         }
     }
@@ -848,17 +873,14 @@ mod tests {
     #[test]
     fn a_dot_after_digits_belongs_to_the_number() {
         let k = kinds("1.x V.x");
-        assert_eq!(k[0], TokenKind::Number(1.0));
+        assert_eq!(numbers("1.x V.x")[0], Some(1.0));
         assert_eq!(k[1], TokenKind::Keyword(Keyword::X));
         assert_eq!(k[3], TokenKind::Punct(Punct::Dot));
     }
 
     #[test]
     fn block_comments_nest() {
-        assert_eq!(
-            kinds("/* a /* b */ c */ 1"),
-            vec![TokenKind::Number(1.0), TokenKind::Eof]
-        );
+        assert_eq!(numbers("/* a /* b */ c */ 1"), vec![Some(1.0), None]);
         let mut i = Interner::default();
         assert!(lex("/* a /* b */", &mut i).is_err());
     }

@@ -19,7 +19,8 @@ pub struct SourceFile {
     pub tokens: Rc<Vec<Token>>,
     /// String literal contents (raw, escapes not decoded), indexed by `TokenKind::Str`.
     pub strings: Rc<Vec<String>>,
-    /// Components of the vector literals, indexed by `TokenKind::Vector`.
+    /// Components of the vector literals and values of the number
+    /// literals, indexed by `TokenKind::Vector` and `TokenKind::Number`.
     vectors: Vec<f64>,
     /// Where each line starts, found when a span is first shown (most
     /// scenes never need it, and a big mesh has millions of lines).
@@ -51,6 +52,11 @@ impl SourceFile {
     /// The components of vector literal token `Vector { at, n }`.
     pub fn vector(&self, at: u32, n: u8) -> &[f64] {
         &self.vectors[at as usize..at as usize + n as usize]
+    }
+
+    /// The value of number token `Number { at }`.
+    pub fn number(&self, at: u32) -> f64 {
+        self.vectors[at as usize]
     }
 
     /// Byte range of a 0-based line, including its line break.

@@ -572,7 +572,7 @@ impl Parser {
                         operand = true;
                         true
                     }
-                    TokenKind::Number(_) | TokenKind::Ident(_) | TokenKind::Keyword(_) | TokenKind::Str(_)
+                    TokenKind::Number { .. } | TokenKind::Ident(_) | TokenKind::Keyword(_) | TokenKind::Str(_)
                         if operand =>
                     {
                         operand = false;

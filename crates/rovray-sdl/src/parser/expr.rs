@@ -268,7 +268,7 @@ impl Parser {
         let t = self.next()?;
         // A number or a numeric identifier nests nothing: no depth to guard.
         match t.kind {
-            TokenKind::Number(x) => return self.parse_member(Num::float(x)),
+            TokenKind::Number { at } => return self.parse_member(Num::float(self.number_value(&t, at))),
             TokenKind::Ident(sym) => {
                 if let Some(&Value::Num(n)) = self.scopes.lookup(sym) {
                     return self.parse_member(n);
@@ -336,7 +336,7 @@ impl Parser {
             }
         }
         match t.kind {
-            TokenKind::Number(x) => Ok(Num::float(x)),
+            TokenKind::Number { at } => Ok(Num::float(self.number_value(&t, at))),
             TokenKind::Punct(Punct::LParen) => {
                 let n = self.parse_full()?;
                 self.expect(Punct::RParen)?;
@@ -430,7 +430,7 @@ impl Parser {
     /// Whether `t` can begin a numeric expression.
     pub(super) fn starts_expression(&self, t: Tok) -> bool {
         match t.kind {
-            TokenKind::Number(_) | TokenKind::Vector { .. } => true,
+            TokenKind::Number { .. } | TokenKind::Vector { .. } => true,
             TokenKind::Punct(Punct::LParen | Punct::Plus | Punct::Minus | Punct::Bang | Punct::Lt) => true,
             TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(_) | Value::Spline(_))),
             TokenKind::Keyword(k) => super::functions::is_numeric_keyword(k),

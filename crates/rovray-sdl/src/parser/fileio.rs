@@ -274,9 +274,9 @@ impl Parser {
                 *pos += 1;
             }
             match toks[*pos].kind {
-                TokenKind::Number(x) => {
+                TokenKind::Number { at } => {
                     *pos += 1;
-                    Some(sign * x)
+                    Some(sign * lexed.number(at))
                 }
                 _ => None,
             }

@@ -234,9 +234,10 @@ impl Parser {
                 self.next()?;
                 self.expect(Punct::LParen)?;
                 let n = self.next()?;
-                let TokenKind::Number(v) = n.kind else {
+                let TokenKind::Number { at } = n.kind else {
                     return self.expected("'internal function identifier'", n);
                 };
+                let v = self.number_value(&n, at);
                 self.expect(Punct::RParen)?;
                 let number = v as u32;
                 let Some(arity) = self.options.services.as_ref().and_then(|s| s.0.internal_arity(number)) else {
@@ -428,7 +429,7 @@ impl Parser {
         use Keyword::*;
         let t = self.next()?;
         match t.kind {
-            TokenKind::Number(v) => Ok(Node::Const(v)),
+            TokenKind::Number { at } => Ok(Node::Const(self.number_value(&t, at))),
             TokenKind::Punct(Punct::LParen) => {
                 let e = self.stage(5, names)?;
                 self.expect(Punct::RParen)?;

@@ -24,7 +24,7 @@ impl Parser {
         };
         let mut kind: Option<i64> = None;
         let first = self.peek()?;
-        if matches!(first.kind, TokenKind::Number(_)) {
+        if matches!(first.kind, TokenKind::Number { .. }) {
             self.warn(first.span, "Should use keywords for bicubic parameters.");
             let k = self.parse_float()? as i64;
             if k == 2 || k == 3 {

@@ -824,7 +824,7 @@ impl Parser {
         }
         let tok = c.current();
         let (value, ident) = match t.kind {
-            TokenKind::Number(x) => (Num::float(x), None),
+            TokenKind::Number { at } => (Num::float(self.sources.get(c.file).number(at)), None),
             TokenKind::Ident(sym) => match self.scopes.lookup(sym) {
                 Some(Value::Num(n)) => (*n, Some((tok, false))),
                 _ => return None,
@@ -858,6 +858,11 @@ impl Parser {
             TokenKind::Punct(p) => Some(p),
             _ => None,
         })
+    }
+
+    /// The value of number token `t` (`Number { at }`), from its file.
+    pub(super) fn number_value(&self, t: &Tok, at: u32) -> f64 {
+        self.sources.get(t.span.file).number(at)
     }
 
     /// The next token, left in the stream.
@@ -959,7 +964,7 @@ impl Parser {
     /// How POV-Ray's messages describe a token.
     pub(super) fn describe(&self, t: Tok) -> String {
         match t.kind {
-            TokenKind::Number(_) => "float function 'float constant'".into(),
+            TokenKind::Number { .. } => "float function 'float constant'".into(),
             TokenKind::Str(_) => "string literal".into(),
             // POV-Ray meets the literal's '<' first.
             TokenKind::Vector { .. } => "<".into(),

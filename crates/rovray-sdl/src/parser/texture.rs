@@ -266,7 +266,7 @@ impl Parser {
     fn map_entry_value(&mut self) -> PResult<f32> {
         let t = self.peek()?;
         let numeric = match t.kind {
-            TokenKind::Number(_) | TokenKind::Punct(Punct::LParen | Punct::Minus | Punct::Plus) => true,
+            TokenKind::Number { .. } | TokenKind::Punct(Punct::LParen | Punct::Minus | Punct::Plus) => true,
             TokenKind::Ident(sym) => matches!(self.scopes.lookup(sym), Some(Value::Num(n)) if n.n == 1),
             TokenKind::Keyword(k) => super::functions::is_numeric_keyword(k) && !super::expr::is_colour_keyword(k),
             _ => false,

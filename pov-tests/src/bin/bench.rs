@@ -275,13 +275,18 @@ fn parse_bench(c: &Config, work: &Path) {
             best_pov = best_pov.min(povray_parse_seconds(&err).unwrap_or(f64::NAN));
         }
         let mb = std::fs::metadata(path).map_or(0.0, |m| m.len() as f64 / 1e6);
-        let rate = mb / best_rov;
+        // The text rate says something only where the text is big.
+        let rate = if mb >= 1.0 {
+            format!("{:.1}", mb / best_rov)
+        } else {
+            "-".into()
+        };
         println!(
-            "{name:<28} {mb:>8.1} {best_rov:>14.3} {best_pov:>14.3} {:>7.3} {rate:>11.1}",
+            "{name:<28} {mb:>8.1} {best_rov:>14.3} {best_pov:>14.3} {:>7.3} {rate:>11}",
             best_rov / best_pov
         );
         table.push_str(&format!(
-            "| {name} | {mb:.1} | {best_rov:.3} | {best_pov:.3} | {:.3} | {rate:.1} |\n",
+            "| {name} | {mb:.1} | {best_rov:.3} | {best_pov:.3} | {:.3} | {rate} |\n",
             best_rov / best_pov
         ));
     }

@@ -62,6 +62,11 @@ impl std::hash::Hasher for SymHasher {
     fn write_u32(&mut self, n: u32) {
         self.0 = (self.0 ^ n as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     }
+
+    fn write_u64(&mut self, n: u64) {
+        self.0 = (self.0 ^ n).wrapping_mul(0x9E37_79B9_7F4A_7C15);
+        self.0 ^= self.0 >> 29;
+    }
 }
 
 /// A map keyed by interned identifiers.

@@ -4,6 +4,7 @@
 //! rules. Also right-hand sides of declarations and macro arguments.
 
 use super::directives::EPSILON;
+use super::expr_cache::Level;
 use super::stream::{OperandEnd, Tok};
 use super::{PResult, Parser};
 use crate::diagnostic::Diagnostic;
@@ -23,7 +24,7 @@ pub(super) enum MacroArg {
 
 /// Relational operators.
 #[derive(Clone, Copy)]
-enum RelOp {
+pub(super) enum RelOp {
     Lt,
     Le,
     Eq,
@@ -40,7 +41,7 @@ impl RelOp {
         }
     }
 
-    fn of_punct(p: Option<Punct>) -> Option<RelOp> {
+    pub(super) fn of_punct(p: Option<Punct>) -> Option<RelOp> {
         Some(match p? {
             Punct::Lt => RelOp::Lt,
             Punct::Le => RelOp::Le,
@@ -53,7 +54,7 @@ impl RelOp {
     }
 
     /// POV-Ray's fuzzy comparison.
-    fn apply(self, a: f64, b: f64) -> bool {
+    pub(super) fn apply(self, a: f64, b: f64) -> bool {
         match self {
             RelOp::Lt => a < b,
             RelOp::Le => a <= b + EPSILON,
@@ -65,7 +66,7 @@ impl RelOp {
     }
 }
 
-fn bool_num(b: bool) -> f64 {
+pub(super) fn bool_num(b: bool) -> f64 {
     if b {
         1.0
     } else {
@@ -160,6 +161,31 @@ impl Parser {
         if let Some((n, _)) = self.plain_operand(OperandEnd::Full) {
             return Ok(n);
         }
+        self.cached_or_read(Level::Full, Self::parse_full_levels)
+    }
+
+    /// An expression at `level` from the cache of loop expressions, or
+    /// read by `read` (outermost expressions only; see `expr_cache.rs`).
+    fn cached_or_read(&mut self, level: Level, read: fn(&mut Self) -> PResult<Num>) -> PResult<Num> {
+        if self.expr_depth > 0 {
+            return read(self);
+        }
+        let start = self.expression_start();
+        if start.is_some() {
+            if let Some(n) = self.cached_expression(level) {
+                return n;
+            }
+        }
+        self.expr_depth += 1;
+        let n = read(self);
+        self.expr_depth -= 1;
+        if let (Ok(_), Some(start)) = (&n, start) {
+            self.remember_expression(start, level);
+        }
+        n
+    }
+
+    fn parse_full_levels(&mut self) -> PResult<Num> {
         let start = self.peek()?.span;
         let c = self.parse_logical()?;
         if self.accept(Punct::Question)? {
@@ -228,6 +254,10 @@ impl Parser {
         if let Some((n, _)) = self.plain_operand(OperandEnd::Additive) {
             return Ok(n);
         }
+        self.cached_or_read(Level::Additive, Self::parse_additive_levels)
+    }
+
+    fn parse_additive_levels(&mut self) -> PResult<Num> {
         let mut a = self.parse_term()?;
         loop {
             let plus = match self.peek_punct()? {

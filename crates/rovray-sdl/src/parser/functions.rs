@@ -471,16 +471,21 @@ impl Parser {
             }
             Rand => {
                 let i = self.one_float()?;
-                let idx = i as i64;
-                if idx < 0 || idx as usize >= self.random_streams.len() {
-                    return self.err(t.span, "Illegal random number generator.");
-                }
-                let s = &mut self.random_streams[idx as usize];
-                *s = s.wrapping_mul(1_812_433_253).wrapping_add(12345);
-                f(*s as f64 / 4_294_967_295.0)
+                self.rand_step(i, t.span)?
             }
             _ => return self.expected("'numeric expression'", t),
         })
+    }
+
+    /// `rand(i)`: the next number of random stream `i` (`rand` at `at`).
+    pub(super) fn rand_step(&mut self, i: f64, at: rovray_scene::Span) -> PResult<Num> {
+        let idx = i as i64;
+        if idx < 0 || idx as usize >= self.random_streams.len() {
+            return self.err(at, "Illegal random number generator.");
+        }
+        let s = &mut self.random_streams[idx as usize];
+        *s = s.wrapping_mul(1_812_433_253).wrapping_add(12345);
+        Ok(Num::float(*s as f64 / 4_294_967_295.0))
     }
 
     /// A string function whose keyword `k` was read.

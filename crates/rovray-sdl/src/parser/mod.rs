@@ -13,6 +13,7 @@ mod camera;
 mod colour;
 mod directives;
 mod expr;
+mod expr_cache;
 mod fileio;
 mod function;
 mod functions;
@@ -145,6 +146,11 @@ pub struct Parser {
     /// call held back: `unget` of that token then needs no lookup.
     last_ident: Option<(stream::Tok, bool)>,
     conds: Vec<Cond>,
+    /// Compiled loop expressions by token position (`expr_cache.rs`).
+    expr_cache: HashMap<u64, expr_cache::Entry, std::hash::BuildHasherDefault<crate::intern::SymHasher>>,
+    /// Expression levels entered through the cache's entry points: only
+    /// outermost expressions are cached.
+    expr_depth: u32,
     /// Directives are not executed at exactly this nesting (the top level of
     /// a `#declare` right-hand side, as in POV-Ray), so a declaration is bound
     /// before a following directive runs.
@@ -226,6 +232,8 @@ impl Parser {
             pushback: Vec::new(),
             last_ident: None,
             conds: Vec::new(),
+            expr_cache: HashMap::default(),
+            expr_depth: 0,
             directive_block: None,
             lookahead_only: false,
             file_cache: HashMap::new(),

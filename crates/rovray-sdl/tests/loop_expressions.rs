@@ -34,7 +34,9 @@ const BODY: &str = "#declare V = <rand(R) * 200 - 100, -I / 2, (I + 1) * 3>;
 #declare B = (I >= 3) + !(I = 2) * 2 - (V.x < 0) + (I <= 1) * (I != 4);
 #declare S = S + V.y * 2 + I / (I - 3) + M(I) - +-I;
 #declare W = <I, -(I * 2), 1> * <2, 3, 4> / <1, 2, I - 2>;
-#debug concat(vstr(3, V, \",\", 0, 6), \" \", vstr(5, C, \",\", 0, 6), \" \", str(B, 0, 3), \" \", str(S, 0, 6), \" \", vstr(3, W, \",\", 0, 3), \"\\n\")";
+#declare F = sin(I * pi / 7) + cos(I) * sqrt(I + 1) - pow(2, I) / max(1, I, 3) + min(I, 2) + mod(I + 7, 3) + int(I / 2) + abs(-I) + degrees(radians(I)) + atan2(I, 2) + select(I - 2, 1, 2, 3) + (clock + 1) * acos(I / 3);
+#declare G = x * I + y * 2 - z + t + (I > 2) * u;
+#debug concat(vstr(3, V, \",\", 0, 6), \" \", vstr(5, C, \",\", 0, 6), \" \", str(B, 0, 3), \" \", str(S, 0, 6), \" \", vstr(3, W, \",\", 0, 3), \" \", str(F, 0, 9), \" \", vstr(4, G, \",\", 0, 3), \"\\n\")";
 
 #[test]
 fn a_loop_gives_what_its_body_written_out_gives() {
@@ -45,9 +47,11 @@ fn a_loop_gives_what_its_body_written_out_gives() {
     assert_eq!(a.2, None, "{:?}", a.2);
     assert_eq!(a.0, b.0);
     assert_eq!(a.0.lines().count(), 6);
-    // Two divisions by zero (I = 3, and W's at I = 2), as often as written out.
+    // Two divisions by zero (I = 3, and W's at I = 2) and two arguments
+    // of acos out of its domain (I = 4, 5), as often as written out.
     assert_eq!(a.1, b.1);
     assert_eq!(a.1.iter().filter(|w| w.contains("Divide by zero")).count(), 2);
+    assert_eq!(a.1.iter().filter(|w| w.contains("Domain error in acos")).count(), 2);
 }
 
 #[test]
@@ -81,6 +85,13 @@ fn errors_in_a_compiled_expression_are_the_evaluators() {
     let (a, b) = (run(&looped), run(&unrolled));
     assert_eq!(a.2, Some(("Illegal random number generator.".to_string(), 6)));
     assert_eq!(a.2.unwrap().0, b.2.unwrap().0);
+
+    let head = "#version 3.7;";
+    let body = "#declare Q = 2 * sqrt(2 - I) + 1;";
+    let (looped, unrolled) = looped_and_unrolled(head, body, 4);
+    let (a, b) = (run(&looped), run(&unrolled));
+    assert_eq!(a.2, Some(("sqrt of negative number -1.000000".to_string(), 4)));
+    assert_eq!(b.2.unwrap().0, "sqrt of negative number -1.000000");
 
     let head = "#version 3.7;\n#declare P = 1;";
     let body = "#declare A = <P * 2, 1, 3>;

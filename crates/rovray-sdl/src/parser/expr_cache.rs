@@ -5,7 +5,9 @@
 //! position the tree is evaluated instead and the tokens are skipped.
 //!
 //! Only a plain subset is compiled: numbers, vector literals, numeric
-//! identifiers, `( )`, unary `+ - !`, `* / + -`, comparisons and `rand`,
+//! identifiers, `( )`, unary `+ - !`, `* / + -`, comparisons, `rand`, the
+//! constant keywords (`x`, `pi`, `clock` …) and the float functions of
+//! float arguments (`sin`, `sqrt`, `pow`, `max` …),
 //! with nothing in between that runs anything (no directive, macro call,
 //! array, function or string) and a plain token after the last one. The
 //! tree is made by the same grammar from the same tokens, so it stops where
@@ -17,6 +19,7 @@
 //! the same arithmetic, `rand` steps, warnings and errors.
 
 use super::expr::{bool_num, zip, RelOp};
+use super::functions::{floats_function_arity, is_one_float_function};
 use super::stream::Tok;
 use super::{directives::EPSILON, PResult, Parser};
 use crate::intern::Sym;
@@ -73,6 +76,13 @@ enum Node {
     /// `rand(a)` with the `rand` token's span and the argument's first
     /// token's span.
     Rand(Box<Node>, Span, Span),
+    /// A one-argument float function (`sin(a)` …), with its keyword's and
+    /// its argument's first token's spans.
+    OneFloat(Keyword, Box<Node>, Span, Span),
+    /// A float function of several arguments (`pow(a, b)`, `max(a, …)` …):
+    /// each argument with its first token's span, the fewest arguments,
+    /// and the keyword's span.
+    Floats(Keyword, Vec<(Node, Span)>, usize, Span),
 }
 
 /// The cache key of a token position and level.
@@ -248,8 +258,39 @@ impl Compiler<'_> {
                 self.expect(Punct::RParen)?;
                 Node::Rand(Box::new(n), self.span(t), self.span(first))
             }
+            TokenKind::Keyword(k) => {
+                if let Some(n) = self.p.constant_keyword(k) {
+                    Node::Const(n)
+                } else if is_one_float_function(k) {
+                    self.expect(Punct::LParen)?;
+                    let first = *self.toks.get(self.pos)?;
+                    let n = self.full()?;
+                    self.expect(Punct::RParen)?;
+                    Node::OneFloat(k, Box::new(n), self.span(t), self.span(first))
+                } else {
+                    let (min, max) = floats_function_arity(k)?;
+                    self.floats_call(k, t, min, max)?
+                }
+            }
             _ => return None,
         })
+    }
+
+    /// `( a, b, … )`: additive arguments, at most `max`, as
+    /// `Parser::floats` reads them.
+    fn floats_call(&mut self, k: Keyword, kw: Token, min: usize, max: usize) -> Option<Node> {
+        self.expect(Punct::LParen)?;
+        let mut args = Vec::new();
+        loop {
+            let first = *self.toks.get(self.pos)?;
+            args.push((self.additive()?, self.span(first)));
+            if args.len() == max || self.peek_punct() != Some(Punct::Comma) {
+                break;
+            }
+            self.pos += 1;
+        }
+        self.expect(Punct::RParen)?;
+        Some(Node::Floats(k, args, min, self.span(kw)))
     }
 
     /// `<a, b, …>` with commas between (a literal without them is left to
@@ -349,6 +390,16 @@ impl Parser {
         self.expr_cache.insert(k, entry);
     }
 
+    /// A float argument, reported at `arg` (its first token) when it is
+    /// not one.
+    fn evaluate_float(&mut self, node: &Node, vals: &[Num], arg: Span) -> PResult<f64> {
+        let n = self.evaluate(node, vals)?;
+        if n.n != 1 {
+            return self.err(arg, "Float expected but vector or color expression found.");
+        }
+        Ok(n.v[0])
+    }
+
     fn evaluate(&mut self, node: &Node, vals: &[Num]) -> PResult<Num> {
         Ok(match node {
             Node::Const(n) => *n,
@@ -395,11 +446,22 @@ impl Parser {
                 Num::vector(&v[..comps.len()])
             }
             Node::Rand(a, at, arg) => {
-                let n = self.evaluate(a, vals)?;
-                if n.n != 1 {
-                    return self.err(*arg, "Float expected but vector or color expression found.");
+                let v = self.evaluate_float(a, vals, *arg)?;
+                self.rand_step(v, *at)?
+            }
+            Node::OneFloat(k, a, at, arg) => {
+                let v = self.evaluate_float(a, vals, *arg)?;
+                self.apply_one_float(*k, v, *at)?
+            }
+            Node::Floats(k, args, min, at) => {
+                let mut v = Vec::with_capacity(args.len());
+                for (a, arg) in args {
+                    v.push(self.evaluate_float(a, vals, *arg)?);
                 }
-                self.rand_step(n.v[0], *at)?
+                if v.len() < *min {
+                    return self.err(*at, format!("{} needs at least {min} arguments", k.as_str()));
+                }
+                self.apply_floats(*k, &v, *at)?
             }
         })
     }

@@ -191,11 +191,13 @@ impl Parser {
     }
 
     /// A numeric primary that starts with keyword `k`.
-    pub(super) fn keyword_primary(&mut self, k: Keyword, t: Tok) -> PResult<Num> {
+    /// The value of a keyword that stands for a value fixed for the whole
+    /// parse (`x`, `pi`, `clock` …; not `version`, which `#version`
+    /// changes, nor `now`).
+    pub(super) fn constant_keyword(&self, k: Keyword) -> Option<Num> {
         use Keyword::*;
         let f = Num::float;
-        let deg = std::f64::consts::PI / 180.0;
-        Ok(match k {
+        Some(match k {
             X => Num::vec3(1.0, 0.0, 0.0),
             Y => Num::vec3(0.0, 1.0, 0.0),
             Z => Num::vec3(0.0, 0.0, 1.0),
@@ -207,84 +209,97 @@ impl Parser {
             False | No | Off => f(0.0),
             Clock => f(self.options.clock),
             ClockOn => f(if self.options.clock_on { 1.0 } else { 0.0 }),
-            Version => f(self.version.number as f64 / 100.0),
-            Now => {
-                let secs = std::time::SystemTime::now()
-                    .duration_since(std::time::UNIX_EPOCH)
-                    .map_or(0.0, |d| d.as_secs_f64());
-                f((secs - 946_684_800.0) / 86_400.0)
-            }
-            Abs => f(self.one_float()?.abs()),
+            _ => return None,
+        })
+    }
+
+    /// A one-argument float function `k` (see [`is_one_float_function`])
+    /// of `v`, its keyword at `at`.
+    pub(super) fn apply_one_float(&mut self, k: Keyword, v: f64, at: rovray_scene::Span) -> PResult<Num> {
+        use Keyword::*;
+        let deg = std::f64::consts::PI / 180.0;
+        Ok(Num::float(match k {
+            Abs => v.abs(),
             Acos | Asin => {
-                let mut v = self.one_float()?;
+                let mut v = v;
                 if !(-1.0..=1.0).contains(&v) {
-                    self.warn(t.span, format!("Domain error in {}.", k.as_str()));
+                    self.warn(at, format!("Domain error in {}.", k.as_str()));
                     v = v.clamp(-1.0, 1.0);
                 }
-                f(if k == Acos { v.acos() } else { v.asin() })
-            }
-            Atan => f(self.one_float()?.atan()),
-            Atan2 => {
-                let a = self.floats(2, 2, t)?;
-                if a[0] == 0.0 && a[1] == 0.0 {
-                    return self.err(t.span, "Domain error in atan2!");
+                if k == Acos {
+                    v.acos()
+                } else {
+                    v.asin()
                 }
-                f(a[0].atan2(a[1]))
             }
-            Sin => f(self.one_float()?.sin()),
-            Cos => f(self.one_float()?.cos()),
-            Tan => f(self.one_float()?.tan()),
-            Sinh => f(self.one_float()?.sinh()),
-            Cosh => f(self.one_float()?.cosh()),
-            Tanh => f(self.one_float()?.tanh()),
-            Asinh => f(self.one_float()?.asinh()),
-            Acosh => f(self.one_float()?.acosh()),
-            Atanh => f(self.one_float()?.atanh()),
-            Ceil => f(self.one_float()?.ceil()),
-            Floor => f(self.one_float()?.floor()),
-            Int => f(self.one_float()?.trunc()),
-            Degrees => f(self.one_float()? / deg),
-            Radians => f(self.one_float()? * deg),
-            Exp => f(self.one_float()?.exp()),
+            Atan => v.atan(),
+            Sin => v.sin(),
+            Cos => v.cos(),
+            Tan => v.tan(),
+            Sinh => v.sinh(),
+            Cosh => v.cosh(),
+            Tanh => v.tanh(),
+            Asinh => v.asinh(),
+            Acosh => v.acosh(),
+            Atanh => v.atanh(),
+            Ceil => v.ceil(),
+            Floor => v.floor(),
+            Int => v.trunc(),
+            Degrees => v / deg,
+            Radians => v * deg,
+            Exp => v.exp(),
             Ln | Log => {
-                let v = self.one_float()?;
                 if v <= 0.0 {
-                    return self.err(t.span, format!("ln of negative number {v:.6}"));
+                    return self.err(at, format!("ln of negative number {v:.6}"));
                 }
-                f(if k == Ln { v.ln() } else { v.log10() })
+                if k == Ln {
+                    v.ln()
+                } else {
+                    v.log10()
+                }
             }
             Sqrt => {
-                let v = self.one_float()?;
                 if v < 0.0 {
-                    return self.err(t.span, format!("sqrt of negative number {v:.6}"));
+                    return self.err(at, format!("sqrt of negative number {v:.6}"));
                 }
-                f(v.sqrt())
+                v.sqrt()
+            }
+            _ => unreachable!("not a one-argument float function"),
+        }))
+    }
+
+    /// A float function `k` of several arguments (see
+    /// [`floats_function_arity`]) of `a`, its keyword at `at`.
+    pub(super) fn apply_floats(&mut self, k: Keyword, a: &[f64], at: rovray_scene::Span) -> PResult<Num> {
+        use Keyword::*;
+        Ok(Num::float(match k {
+            Atan2 => {
+                if a[0] == 0.0 && a[1] == 0.0 {
+                    return self.err(at, "Domain error in atan2!");
+                }
+                a[0].atan2(a[1])
             }
             Div => {
-                let a = self.floats(2, 2, t)?;
                 let q = a[0] / a[1];
-                f(if q.is_finite() { q.trunc() } else { -2147483648.0 })
-            }
-            Mod => {
-                let a = self.floats(2, 2, t)?;
-                f(a[0] % a[1])
-            }
-            Pow => {
-                let a = self.floats(2, 2, t)?;
-                if a[0] == 0.0 && a[1] == 0.0 {
-                    return self.err(t.span, "Domain error.");
+                if q.is_finite() {
+                    q.trunc()
+                } else {
+                    -2147483648.0
                 }
-                f(a[0].powf(a[1]))
+            }
+            Mod => a[0] % a[1],
+            Pow => {
+                if a[0] == 0.0 && a[1] == 0.0 {
+                    return self.err(at, "Domain error.");
+                }
+                a[0].powf(a[1])
             }
             Min | Max => {
-                let a = self.floats(1, usize::MAX, t)?;
                 let init = if k == Min { f64::INFINITY } else { f64::NEG_INFINITY };
-                f(a.into_iter()
-                    .fold(init, |m, x| if k == Min { m.min(x) } else { m.max(x) }))
+                a.iter().fold(init, |m, &x| if k == Min { m.min(x) } else { m.max(x) })
             }
             Select => {
-                let a = self.floats(3, 4, t)?;
-                f(if a.len() == 3 {
+                if a.len() == 3 {
                     if a[0] < 0.0 {
                         a[1]
                     } else {
@@ -296,17 +311,42 @@ impl Parser {
                     a[2]
                 } else {
                     a[3]
-                })
+                }
             }
             BitwiseAnd | BitwiseOr | BitwiseXor => {
-                let a = self.floats(1, usize::MAX, t)?;
                 let ints = a.iter().map(|&x| x as i64 as i32);
                 let r = match k {
                     BitwiseAnd => ints.fold(-1i32, |m, x| m & x),
                     BitwiseOr => ints.fold(0, |m, x| m | x),
                     _ => ints.fold(0, |m, x| m ^ x),
                 };
-                f(r as f64)
+                r as f64
+            }
+            _ => unreachable!("not a float function of several arguments"),
+        }))
+    }
+
+    pub(super) fn keyword_primary(&mut self, k: Keyword, t: Tok) -> PResult<Num> {
+        use Keyword::*;
+        if let Some(n) = self.constant_keyword(k) {
+            return Ok(n);
+        }
+        if is_one_float_function(k) {
+            let v = self.one_float()?;
+            return self.apply_one_float(k, v, t.span);
+        }
+        if let Some((min, max)) = floats_function_arity(k) {
+            let a = self.floats(min, max, t)?;
+            return self.apply_floats(k, &a, t.span);
+        }
+        let f = Num::float;
+        Ok(match k {
+            Version => f(self.version.number as f64 / 100.0),
+            Now => {
+                let secs = std::time::SystemTime::now()
+                    .duration_since(std::time::UNIX_EPOCH)
+                    .map_or(0.0, |d| d.as_secs_f64());
+                f((secs - 946_684_800.0) / 86_400.0)
             }
             Vdot => {
                 self.args_open()?;
@@ -654,6 +694,48 @@ fn format_datetime(days: f64, fmt: Option<&str>) -> String {
         }
     }
     out
+}
+
+/// Keywords of float functions of one full-expression argument, valued
+/// by [`Parser::apply_one_float`].
+pub(super) fn is_one_float_function(k: Keyword) -> bool {
+    use Keyword::*;
+    matches!(
+        k,
+        Abs | Acos
+            | Asin
+            | Atan
+            | Sin
+            | Cos
+            | Tan
+            | Sinh
+            | Cosh
+            | Tanh
+            | Asinh
+            | Acosh
+            | Atanh
+            | Ceil
+            | Floor
+            | Int
+            | Degrees
+            | Radians
+            | Exp
+            | Ln
+            | Log
+            | Sqrt
+    )
+}
+
+/// The fewest and most additive arguments of the float functions valued
+/// by [`Parser::apply_floats`].
+pub(super) fn floats_function_arity(k: Keyword) -> Option<(usize, usize)> {
+    use Keyword::*;
+    Some(match k {
+        Atan2 | Div | Mod | Pow => (2, 2),
+        Min | Max | BitwiseAnd | BitwiseOr | BitwiseXor => (1, usize::MAX),
+        Select => (3, 4),
+        _ => return None,
+    })
 }
 
 #[cfg(test)]

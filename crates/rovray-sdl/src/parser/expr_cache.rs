@@ -29,9 +29,6 @@ use crate::value::{Num, Value};
 use rovray_scene::{FileId, Span};
 use std::rc::Rc;
 
-/// Most identifiers a compiled expression reads.
-const MAX_VARS: usize = 8;
-
 /// The two grammar levels whose entry points use the cache.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(super) enum Level {
@@ -237,11 +234,10 @@ impl Compiler<'_> {
                 }
                 let k = match self.vars.iter().position(|&v| v == sym) {
                     Some(k) => k,
-                    None if self.vars.len() < MAX_VARS => {
+                    None => {
                         self.vars.push(sym);
                         self.vars.len() - 1
                     }
-                    None => return None,
                 };
                 Node::Var(k)
             }
@@ -322,11 +318,15 @@ impl Parser {
             return None;
         };
         let c = Rc::clone(c);
-        let mut vals = [Num::float(0.0); MAX_VARS];
-        for (k, &sym) in c.vars.iter().enumerate() {
+        let mut vals = std::mem::take(&mut self.expr_vals);
+        vals.clear();
+        for &sym in &c.vars {
             match self.scopes.lookup(sym) {
-                Some(Value::Num(n)) => vals[k] = *n,
-                _ => return None,
+                Some(Value::Num(n)) => vals.push(*n),
+                _ => {
+                    self.expr_vals = vals;
+                    return None;
+                }
             }
         }
         // Past the tokens (and the one given back, if that is where the
@@ -346,7 +346,9 @@ impl Parser {
             )),
             _ => None,
         };
-        Some(self.evaluate(&c.node, &vals))
+        let n = self.evaluate(&c.node, &vals);
+        self.expr_vals = vals;
+        Some(n)
     }
 
     /// Where an expression read now starts, when it may be cached: a loop

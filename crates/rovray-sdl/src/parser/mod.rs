@@ -151,6 +151,9 @@ pub struct Parser {
     /// Expression levels entered through the cache's entry points: only
     /// outermost expressions are cached.
     expr_depth: u32,
+    /// The values of a compiled expression's identifiers, kept between
+    /// expressions.
+    expr_vals: Vec<crate::value::Num>,
     /// Directives are not executed at exactly this nesting (the top level of
     /// a `#declare` right-hand side, as in POV-Ray), so a declaration is bound
     /// before a following directive runs.
@@ -234,6 +237,7 @@ impl Parser {
             conds: Vec::new(),
             expr_cache: HashMap::default(),
             expr_depth: 0,
+            expr_vals: Vec::new(),
             directive_block: None,
             lookahead_only: false,
             file_cache: HashMap::new(),

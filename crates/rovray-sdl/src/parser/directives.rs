@@ -466,12 +466,8 @@ impl Parser {
             );
         }
         let mut index = None;
-        let t = self.next()?;
-        if t.is(Punct::LBracket) {
-            self.unget(t);
+        if self.peek_kind()? == TokenKind::Punct(Punct::LBracket) {
             index = Some(self.subscripts(sym, name)?);
-        } else {
-            self.unget(t);
         }
         let eq = self.next()?;
         if !eq.is(Punct::Eq) {

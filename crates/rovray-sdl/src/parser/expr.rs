@@ -171,10 +171,8 @@ impl Parser {
             return read(self);
         }
         let start = self.expression_start();
-        if start.is_some() {
-            if let Some(n) = self.cached_expression(level) {
-                return n;
-            }
+        if let Some(n) = start.and_then(|start| self.cached_expression(start, level)) {
+            return n;
         }
         self.expr_depth += 1;
         let n = read(self);

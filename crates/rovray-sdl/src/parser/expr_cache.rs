@@ -309,11 +309,11 @@ impl Compiler<'_> {
 }
 
 impl Parser {
-    /// The expression at `level` starting where the reader stands, from
-    /// the cache: None when there is no usable entry (the caller reads the
-    /// tokens and may then store one with [`Parser::remember_expression`]).
-    pub(super) fn cached_expression(&mut self, level: Level) -> Option<PResult<Num>> {
-        let (file, start) = self.expression_start()?;
+    /// The expression at `level` starting at `(file, start)`, where the
+    /// reader stands ([`Parser::expression_start`]), from the cache: None
+    /// when there is no usable entry (the caller reads the tokens and may
+    /// then store one with [`Parser::remember_expression`]).
+    pub(super) fn cached_expression(&mut self, (file, start): (FileId, usize), level: Level) -> Option<PResult<Num>> {
         let Some(Entry::Compiled(c)) = self.expr_cache.get(&key(file, start, level)) else {
             return None;
         };

@@ -126,3 +126,40 @@ fn nested_loops_and_for_loops_count_as_written() {
     assert_eq!(run(src).0, run(&unrolled).0);
     assert!(!run(src).0.is_empty());
 }
+
+#[test]
+fn a_very_long_expression_in_a_loop_is_read_as_written() {
+    // 100,000 terms: a compiled tree that deep would exhaust the stack when
+    // evaluated or dropped; the evaluator reads it in a loop.
+    let terms = " + 1".repeat(100_000);
+    let src = format!(
+        "#version 3.7;\n#declare I = 0;\n#while (I < 3)\n#declare S = I{terms};\n#debug concat(str(S, 0, 0), \" \")\n#declare I = I + 1;\n#end"
+    );
+    assert_eq!(run(&src).0, "100000 100001 100002 ");
+}
+
+#[test]
+fn the_nesting_limit_holds_for_compiled_expressions() {
+    // The same expression, compiled where it is shallow, read again where
+    // its parentheses pass the limit: the evaluator's error, as without a
+    // loop before it.
+    let tail = "#macro R() sphere { 0, (1) } #end\nR()\nunion { union { R() } }\n";
+    let looped = format!("#version 3.7;\n#declare N = 0; #while (N < 1) #declare N = N + 1; #end\n{tail}");
+    let plain = format!("#version 3.7;\n#declare N = 0; #declare N = N + 1;\n{tail}");
+    let with_limit = |src: &str, max_nesting: usize| {
+        let mut options = ParseOptions::default();
+        options.limits.max_nesting = max_nesting;
+        let out = parse_text(src, "test.pov", options);
+        out.result.err().map(|d| {
+            let (line, col) = out.sources.get(d.span.file).line_col(d.span.start);
+            (d.message.clone(), line, col)
+        })
+    };
+    let mut failed = 0;
+    for max in 2..8 {
+        let (a, b) = (with_limit(&looped, max), with_limit(&plain, max));
+        assert_eq!(a, b, "--max-nesting {max}");
+        failed += a.is_some() as usize;
+    }
+    assert!(failed > 0 && failed < 6, "some limit must stop the second call only");
+}

@@ -29,6 +29,12 @@ use crate::value::{Num, Value};
 use rovray_scene::{FileId, Span};
 use std::rc::Rc;
 
+/// Most nodes a compiled expression has: a tree is evaluated (and dropped)
+/// recursively, so its depth is kept well within the stack the
+/// evaluator's own nesting guard leaves (longer expressions are read as
+/// usual).
+const MAX_NODES: usize = 128;
+
 /// The two grammar levels whose entry points use the cache.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub(super) enum Level {
@@ -54,6 +60,11 @@ pub(super) struct Compiled {
     len: u32,
     /// The identifiers it reads, in the order `Node::Var` numbers them.
     vars: Vec<Sym>,
+    /// How deep the evaluator's nesting guard goes while reading it (one
+    /// level for each factor that is not a plain number or identifier):
+    /// where that would pass the nesting limit, or memory is over its
+    /// limit, the evaluator reads it and reports that.
+    nesting: usize,
 }
 
 enum Node {
@@ -106,16 +117,20 @@ pub(super) fn compile(p: &Parser, file: FileId, toks: &[Token], (start, end): (u
         toks: &toks[..end],
         pos: start,
         vars: Vec::new(),
+        nodes: 0,
+        nesting: 0,
+        deepest: 0,
     };
     let node = match level {
         Level::Additive => c.additive(),
         Level::Full => c.full(),
     };
     match node {
-        Some(node) if c.pos == end => Entry::Compiled(Rc::new(Compiled {
+        Some(node) if c.pos == end && c.nodes <= MAX_NODES => Entry::Compiled(Rc::new(Compiled {
             node,
             len: (end - start) as u32,
             vars: c.vars,
+            nesting: c.deepest,
         })),
         _ => Entry::Plain,
     }
@@ -129,6 +144,12 @@ struct Compiler<'a> {
     toks: &'a [Token],
     pos: usize,
     vars: Vec<Sym>,
+    /// Factors read so far (a bound on the tree's nodes and depth).
+    nodes: usize,
+    /// The evaluator's nesting-guard depth at the factor being read, and
+    /// the deepest it went.
+    nesting: usize,
+    deepest: usize,
 }
 
 impl Compiler<'_> {
@@ -213,7 +234,22 @@ impl Compiler<'_> {
     }
 
     fn factor(&mut self) -> Option<Node> {
+        self.nodes += 1;
+        if self.nodes > MAX_NODES {
+            return None;
+        }
         let t = self.next()?;
+        // The evaluator reads a factor that is not a plain number or
+        // identifier one nesting level deeper.
+        let guarded = !matches!(t.kind, TokenKind::Number { .. } | TokenKind::Ident(_));
+        self.nesting += guarded as usize;
+        self.deepest = self.deepest.max(self.nesting);
+        let n = self.factor_from(t);
+        self.nesting -= guarded as usize;
+        n
+    }
+
+    fn factor_from(&mut self, t: Token) -> Option<Node> {
         let n = match t.kind {
             TokenKind::Punct(Punct::Plus) => return self.factor(),
             TokenKind::Punct(Punct::Minus) => return Some(Node::Neg(Box::new(self.factor()?))),
@@ -318,6 +354,12 @@ impl Parser {
             return None;
         };
         let c = Rc::clone(c);
+        if c.nesting > 0
+            && (self.nesting + c.nesting > self.options.limits.max_nesting
+                || crate::memory::in_use() > self.options.limits.max_memory)
+        {
+            return None;
+        }
         let mut vals = std::mem::take(&mut self.expr_vals);
         vals.clear();
         for &sym in &c.vars {

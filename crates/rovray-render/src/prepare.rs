@@ -134,33 +134,13 @@ pub struct PreparedScene {
     pub atmosphere: Vec<MediaInfo>,
 }
 
-/// Hashes an address with one multiplication: interiors are looked up by
-/// the address of their shared value, once per object of the scene.
-#[derive(Default)]
-struct AddressHasher(u64);
-
-impl std::hash::Hasher for AddressHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = (self.0 ^ b as u64).wrapping_mul(0x0100_0000_01b3);
-        }
-    }
-
-    fn write_usize(&mut self, n: usize) {
-        let h = (n as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        self.0 = h ^ (h >> 29);
-    }
-}
-
 struct Builder {
     leaves: Vec<Leaf>,
     materials: Vec<Material>,
     interiors: Vec<Interior>,
-    interior_ids: HashMap<*const Interior, usize, std::hash::BuildHasherDefault<AddressHasher>>,
+    /// Interiors by the address of their shared value (looked up once per
+    /// object).
+    interior_ids: rovray_scene::CheapMap<*const Interior, usize>,
     hollow: Vec<bool>,
     /// Nesting inside CSG objects while building nodes.
     csg_depth: usize,

@@ -42,32 +42,5 @@ impl Interner {
     }
 }
 
-/// Hashes interned identifiers cheaply: a `Sym` is already a small unique
-/// number, so one multiplication spreads it well enough (symbol lookups
-/// are the evaluator's most frequent operation).
-#[derive(Default, Clone, Copy)]
-pub struct SymHasher(u64);
-
-impl std::hash::Hasher for SymHasher {
-    fn finish(&self) -> u64 {
-        self.0
-    }
-
-    fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
-            self.0 = (self.0 ^ b as u64).wrapping_mul(0x0100_0000_01b3);
-        }
-    }
-
-    fn write_u32(&mut self, n: u32) {
-        self.0 = (self.0 ^ n as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-    }
-
-    fn write_u64(&mut self, n: u64) {
-        self.0 = (self.0 ^ n).wrapping_mul(0x9E37_79B9_7F4A_7C15);
-        self.0 ^= self.0 >> 29;
-    }
-}
-
 /// A map keyed by interned identifiers.
-pub type SymMap<V> = std::collections::HashMap<Sym, V, std::hash::BuildHasherDefault<SymHasher>>;
+pub type SymMap<V> = rovray_scene::CheapMap<Sym, V>;

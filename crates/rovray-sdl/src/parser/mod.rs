@@ -147,7 +147,7 @@ pub struct Parser {
     last_ident: Option<(stream::Tok, bool)>,
     conds: Vec<Cond>,
     /// Compiled loop expressions by token position (`expr_cache.rs`).
-    expr_cache: HashMap<u64, expr_cache::Entry, std::hash::BuildHasherDefault<crate::intern::SymHasher>>,
+    expr_cache: rovray_scene::CheapMap<u64, expr_cache::Entry>,
     /// Expression levels entered through the cache's entry points: only
     /// outermost expressions are cached.
     expr_depth: u32,

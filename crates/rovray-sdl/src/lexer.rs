@@ -88,7 +88,7 @@ impl Punct {
 /// What a token is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum TokenKind {
-    /// A number literal: its value is `Lexed::vectors[at]` (kept beside
+    /// A number literal: its value is `Lexed::values[at]` (kept beside
     /// the tokens so that a token takes 16 bytes, not 24).
     Number {
         /// Index of the value.
@@ -96,7 +96,7 @@ pub enum TokenKind {
     },
     /// A vector literal of two to five plain (optionally signed) numbers,
     /// `<1, -2.5, 3>`, read in one piece so that big meshes lex and parse
-    /// quickly: `n` components from `Lexed::vectors[at]`.
+    /// quickly: `n` components from `Lexed::values[at]`.
     Vector {
         /// Index of the first component.
         at: u32,
@@ -146,18 +146,18 @@ pub struct Lexed {
     pub strings: Vec<String>,
     /// Components of the vector literals and values of the number
     /// literals, one after another.
-    pub vectors: Vec<f64>,
+    pub values: Vec<f64>,
 }
 
 impl Lexed {
     /// The components of vector literal token `Vector { at, n }`.
     pub fn vector(&self, at: u32, n: u8) -> &[f64] {
-        &self.vectors[at as usize..at as usize + n as usize]
+        &self.values[at as usize..at as usize + n as usize]
     }
 
     /// The value of number token `Number { at }`.
     pub fn number(&self, at: u32) -> f64 {
-        self.vectors[at as usize]
+        self.values[at as usize]
     }
 }
 
@@ -322,8 +322,8 @@ impl<'a> Lexer<'a, '_> {
     }
 
     fn push_number(&mut self, x: f64, start: u32) {
-        let at = self.out.vectors.len() as u32;
-        self.out.vectors.push(x);
+        let at = self.out.values.len() as u32;
+        self.out.values.push(x);
         self.push(TokenKind::Number { at }, start);
     }
 
@@ -410,8 +410,8 @@ impl<'a> Lexer<'a, '_> {
                 _ => return false,
             }
         }
-        let at = self.out.vectors.len() as u32;
-        self.out.vectors.extend_from_slice(&comps[..n]);
+        let at = self.out.values.len() as u32;
+        self.out.values.extend_from_slice(&comps[..n]);
         self.rest = rest;
         self.push(TokenKind::Vector { at, n: n as u8 }, start);
         true
@@ -422,7 +422,7 @@ impl<'a> Lexer<'a, '_> {
         self.push(TokenKind::Eof, end);
         // Big files leave up to half their lists unused.
         self.out.tokens.shrink_to_fit();
-        self.out.vectors.shrink_to_fit();
+        self.out.values.shrink_to_fit();
         Ok(self.out)
     }
 
@@ -638,19 +638,19 @@ fn lex_in_pieces(text: &str, interner: &mut Interner, pieces: usize) -> Option<L
         let symbols: Vec<Sym> = (0..piece.symbols.len())
             .map(|i| interner.intern(piece.symbols.name(Sym(i as u32))))
             .collect();
-        let (strings, vectors) = (out.strings.len() as u32, out.vectors.len() as u32);
+        let (strings, values) = (out.strings.len() as u32, out.values.len() as u32);
         out.tokens.par_extend(piece.lexed.tokens.par_iter().map(|t| Token {
             kind: match t.kind {
                 TokenKind::Ident(s) => TokenKind::Ident(symbols[s.0 as usize]),
                 TokenKind::Str(i) => TokenKind::Str(i + strings),
-                TokenKind::Vector { at, n } => TokenKind::Vector { at: at + vectors, n },
-                TokenKind::Number { at } => TokenKind::Number { at: at + vectors },
+                TokenKind::Vector { at, n } => TokenKind::Vector { at: at + values, n },
+                TokenKind::Number { at } => TokenKind::Number { at: at + values },
                 k => k,
             },
             ..*t
         }));
         out.strings.extend(piece.lexed.strings);
-        out.vectors.par_extend(piece.lexed.vectors.par_iter().copied());
+        out.values.par_extend(piece.lexed.values.par_iter().copied());
         next = piece.next;
     }
     out.tokens.push(Token {
@@ -659,7 +659,7 @@ fn lex_in_pieces(text: &str, interner: &mut Interner, pieces: usize) -> Option<L
         end: next,
     });
     out.tokens.shrink_to_fit();
-    out.vectors.shrink_to_fit();
+    out.values.shrink_to_fit();
     Some(out)
 }
 
@@ -713,7 +713,7 @@ mod tests {
             (Ok(a), Ok(b)) => {
                 assert_eq!(a.tokens, b.tokens, "{text:?} in {pieces}");
                 assert_eq!(a.strings, b.strings, "{text:?} in {pieces}");
-                assert_eq!(a.vectors, b.vectors, "{text:?} in {pieces}");
+                assert_eq!(a.values, b.values, "{text:?} in {pieces}");
             }
             (Err(a), Err(b)) => assert_eq!(a, b, "{text:?} in {pieces}"),
             _ => panic!("{text:?} in {pieces}: one fails, the other not"),

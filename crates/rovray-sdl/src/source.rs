@@ -21,7 +21,7 @@ pub struct SourceFile {
     pub strings: Rc<Vec<String>>,
     /// Components of the vector literals and values of the number
     /// literals, indexed by `TokenKind::Vector` and `TokenKind::Number`.
-    vectors: Vec<f64>,
+    values: Vec<f64>,
     /// Where each line starts, found when a span is first shown (most
     /// scenes never need it, and a big mesh has millions of lines).
     line_starts: OnceCell<Vec<u32>>,
@@ -36,7 +36,7 @@ impl SourceFile {
             text,
             tokens: Rc::new(lexed.tokens),
             strings: Rc::new(lexed.strings),
-            vectors: lexed.vectors,
+            values: lexed.values,
             line_starts: OnceCell::new(),
         }
     }
@@ -51,12 +51,12 @@ impl SourceFile {
 
     /// The components of vector literal token `Vector { at, n }`.
     pub fn vector(&self, at: u32, n: u8) -> &[f64] {
-        &self.vectors[at as usize..at as usize + n as usize]
+        &self.values[at as usize..at as usize + n as usize]
     }
 
     /// The value of number token `Number { at }`.
     pub fn number(&self, at: u32) -> f64 {
-        self.vectors[at as usize]
+        self.values[at as usize]
     }
 
     /// Byte range of a 0-based line, including its line break.
@@ -102,7 +102,7 @@ impl SourceMap {
         for f in &mut self.files {
             f.tokens = Rc::new(Vec::new());
             f.strings = Rc::new(Vec::new());
-            f.vectors = Vec::new();
+            f.values = Vec::new();
         }
     }
 
